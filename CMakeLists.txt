@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.22)
+project(stillslam VERSION 0.1.0 LANGUAGES CXX)
+
+# Rebuilds of the same sources in several build folders (release, sanitize) share a cache.
+find_program(STILLSLAM_CCACHE ccache)
+if(STILLSLAM_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${STILLSLAM_CCACHE})
+endif()
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The CLI lands at build/stillslam, as the README promises.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(STILLSLAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STILLSLAM_BUILD_TESTS "Build the test suite" ON)
+option(STILLSLAM_BUILD_BENCH "Build the benchmarks" ON)
+
+include(cmake/StillslamWarnings.cmake)
+include(cmake/StillslamDependencies.cmake)
+
+add_subdirectory(src/stillslam)
+add_subdirectory(apps/stillslam)
+
+if(STILLSLAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STILLSLAM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

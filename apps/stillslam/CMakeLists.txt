@@ -1,0 +1,6 @@
+add_executable(stillslam_cli main.cpp run_command.cpp eval_command.cpp report_command.cpp synth_command.cpp detect_command.cpp vocab_command.cpp)
+set_target_properties(stillslam_cli PROPERTIES OUTPUT_NAME stillslam)
+target_link_libraries(stillslam_cli PRIVATE stillslam stillslam_warnings CLI11::CLI11)
+# The vocabulary trained by `stillslam vocab train` and committed with the sources.
+target_compile_definitions(stillslam_cli PRIVATE
+  STILLSLAM_DEFAULT_VOCABULARY="${PROJECT_SOURCE_DIR}/vocabulary/stillslam_orb_k10_l5.voc")

@@ -1,0 +1,126 @@
+// `stillslam run`: a dataset in, a trajectory, keyframes, stats and metrics out.
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "stillslam/settings/settings.hpp"
+#include "stillslam/system/progress_display.hpp"
+#include "stillslam/system/run_outputs.hpp"
+#include "stillslam/system/tracker_factory.hpp"
+#include "stillslam/util/error.hpp"
+
+namespace stillslam::cli {
+namespace {
+
+struct RunArguments {
+  std::filesystem::path dataset;
+  std::filesystem::path settings;
+  std::filesystem::path out;
+  bool deterministic = false;
+  std::size_t max_frames = 0;
+  double playback_rate = 0.0;
+  std::string tracker;
+  std::vector<std::string> overrides;
+};
+
+std::filesystem::path resolve_settings_file(const RunArguments& args) {
+  if (!args.settings.empty()) {
+    return args.settings;
+  }
+  const auto beside = args.dataset / "orbslam_settings.yaml";
+  if (std::filesystem::exists(beside)) {
+    return beside;
+  }
+  throw Error(args.dataset,
+              "no settings file: the folder has no orbslam_settings.yaml; pass "
+              "--settings FILE (an ORB-SLAM2/3 settings file)");
+}
+
+void execute(const RunArguments& args) {
+  const auto settings_file = resolve_settings_file(args);
+  SettingsLoadResult loaded = load_settings(settings_file);
+  for (const auto& warning : loaded.warnings) {
+    spdlog::warn("{}", warning);
+  }
+  Settings& settings = loaded.settings;
+  // An RGB-D run without its depth factor would silently read depth at the wrong scale.
+  require_keys(settings, {"DepthMapFactor"});
+  auto overrides = args.overrides;
+  if (!args.tracker.empty()) {
+    overrides.push_back("Run.tracker=" + args.tracker);
+  }
+  apply_overrides(settings, overrides);
+
+  const RgbdDataset dataset =
+      RgbdDataset::open_tum(args.dataset, settings.run.association_max_difference);
+  const RgbdImageExpectations expect{
+      settings.camera.camera.width(), settings.camera.camera.height(),
+      settings.depth.depth_map_factor, settings.camera.colour_order_rgb};
+  std::filesystem::create_directories(args.out);
+
+  auto tracker = make_tracker(settings, args.deterministic,
+                              resolve_vocabulary_file(settings, STILLSLAM_DEFAULT_VOCABULARY));
+  RunOptions options;
+  if (args.max_frames > 0) {
+    options.max_frames = args.max_frames;
+  }
+  if (args.playback_rate > 0.0) {
+    options.playback_rate = args.playback_rate;
+  }
+  options.prefetch_frames = static_cast<std::size_t>(settings.run.prefetch_frames);
+
+  RunOutput output;
+  {
+    ProgressDisplay progress;
+    output = run_sequence(
+        dataset, expect, *tracker, options,
+        [&progress](std::size_t done, std::size_t total) { progress.update(done, total); });
+  }
+
+  RunDescription description;
+  description.dataset = std::filesystem::absolute(args.dataset);
+  description.settings_file = std::filesystem::absolute(settings_file);
+  description.tracker = tracker->name();
+  description.deterministic = args.deterministic;
+  description.playback_rate = options.playback_rate;
+  for (const auto& [key, value] : describe(settings)) {
+    description.settings[key] = value;
+  }
+  const auto metrics = write_run_outputs(args.out, output, description, dataset.ground_truth());
+  std::cout << summary_line(output, metrics) << '\n';
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArguments>();
+  CLI::App* run = app.add_subcommand("run",
+                                     "Track an RGB-D sequence (TUM layout) and write its "
+                                     "trajectory, keyframes, stats and metrics");
+  run->add_option("--dataset", args->dataset, "TUM-layout folder (rgb.txt, depth.txt, ...)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  run->add_option("--settings", args->settings,
+                  "ORB-SLAM2/3 settings file (default: DATASET/orbslam_settings.yaml)");
+  run->add_option("--out", args->out, "output folder (created when missing)")->required();
+  run->add_flag("--deterministic", args->deterministic,
+                "run mapping and loop closing in step with tracking (reproducible)");
+  run->add_option("--max-frames", args->max_frames, "only the first N frames")
+      ->check(CLI::PositiveNumber);
+  auto* playback =
+      run->add_option("--playback-rate", args->playback_rate,
+                      "feed frames at R x their recorded timestamps, dropping those the system "
+                      "is not ready for (default: as fast as the system takes them)")
+          ->check(CLI::PositiveNumber);
+  run->add_option("--tracker", args->tracker,
+                  "slam (default) or rgbd-odometry (the dense odometry baseline)");
+  run->add_option("--set", args->overrides,
+                  "override a settings key, e.g. --set ORBextractor.nFeatures=1500");
+  playback->excludes(run->get_option("--deterministic"));
+  run->callback([args] { execute(*args); });
+}
+
+}  // namespace stillslam::cli

@@ -1,0 +1,24 @@
+# Google Benchmark executables. Add one with
+#   stillslam_add_benchmark(<name> <sources>...)
+# It links the library, gets the project's warnings, and knows where ../shared is
+# (STILLSLAM_SHARED_DIR_DEFAULT, overridable at run time with $STILLSLAM_SHARED_DIR).
+# Run with --benchmark_repetitions=10 --benchmark_report_aggregates_only=true for medians.
+function(stillslam_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE stillslam stillslam_warnings benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE
+    STILLSLAM_SHARED_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/../shared")
+endfunction()
+
+stillslam_add_benchmark(feature_bench feature_bench.cpp)
+stillslam_add_benchmark(optimize_bench optimize_bench.cpp)
+target_include_directories(optimize_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+stillslam_add_benchmark(detector_bench detector_bench.cpp)
+
+# The whole-system sequence benchmark (a plain program, not Google Benchmark: one run per
+# sequence is the measurement).
+add_executable(sequence_bench sequence_bench.cpp)
+target_link_libraries(sequence_bench PRIVATE stillslam stillslam_warnings CLI11::CLI11)
+target_compile_definitions(sequence_bench PRIVATE
+  STILLSLAM_SHARED_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/../shared"
+  STILLSLAM_DEFAULT_VOCABULARY="${PROJECT_SOURCE_DIR}/vocabulary/stillslam_orb_k10_l5.voc")

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Configures and builds one flavour of stillslam: `release` (default, build/) or `sanitize`
+# (ASan + UBSan, build-sanitize/, unit tests only).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+flavour="${1:-release}"
+jobs="${STILLSLAM_JOBS:-$(nproc)}"
+generator=()
+command -v ninja >/dev/null 2>&1 && generator=(-G Ninja)
+# ccache (when installed) keys on paths relative to the checkout, so a fresh clone of the same
+# sources reuses earlier compilations.
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
+
+case "$flavour" in
+  release)
+    cmake -S "$root" -B "$root/build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release
+    cmake --build "$root/build" -j "$jobs"
+    ;;
+  sanitize)
+    # -O1 -g1: fast enough to run the unit tests, enough debug information for the reports.
+    cmake -S "$root" -B "$root/build-sanitize" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSTILLSLAM_SANITIZE=ON -DSTILLSLAM_BUILD_BENCH=OFF
+    cmake --build "$root/build-sanitize" -j "$jobs"
+    ;;
+  *)
+    echo "build.sh: unknown flavour '$flavour' (release | sanitize)" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The whole test suite: unit tests under ASan + UBSan, then the integration tests on the
+# release build (whole-system runs are too slow under the sanitizers).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/scripts/install_dependencies.sh"
+
+"$root/scripts/build.sh" sanitize
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir "$root/build-sanitize" -L unit --output-on-failure -j 2
+
+"$root/scripts/build.sh" release
+ctest --test-dir "$root/build" -L integration --output-on-failure

@@ -1,0 +1,1 @@
+target_sources(stillslam PRIVATE pinhole_camera.cpp)

@@ -1,0 +1,2 @@
+target_sources(stillslam PRIVATE timestamp_index.cpp association.cpp error_statistics.cpp
+                                 alignment.cpp ate.cpp rpe.cpp evaluation_json.cpp)

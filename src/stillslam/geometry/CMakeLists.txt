@@ -1,0 +1,1 @@
+target_sources(stillslam PRIVATE so3.cpp se3.cpp)

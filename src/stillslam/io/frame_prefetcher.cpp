@@ -1,0 +1,30 @@
+#include "stillslam/io/frame_prefetcher.hpp"
+
+#include <fmt/format.h>
+
+#include "stillslam/util/error.hpp"
+
+namespace stillslam {
+namespace {
+
+std::size_t checked_first(const RgbdDataset& dataset, std::size_t first, std::size_t last) {
+  if (first > last || last > dataset.size()) {
+    throw Error(dataset.root(), fmt::format("frame range [{}, {}) is outside the {} frames of "
+                                            "the dataset",
+                                            first, last, dataset.size()));
+  }
+  return first;
+}
+
+}  // namespace
+
+FramePrefetcher::FramePrefetcher(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
+                                 std::size_t first, std::size_t last, std::size_t prefetch)
+    : loader_([&dataset, expect](std::size_t index) { return dataset.load(index, expect); },
+              checked_first(dataset, first, last), last, prefetch) {}
+
+FramePrefetcher::FramePrefetcher(std::function<RgbdFrame(std::size_t)> load, std::size_t first,
+                                 std::size_t last, std::size_t prefetch)
+    : loader_(std::move(load), first, last, prefetch) {}
+
+}  // namespace stillslam

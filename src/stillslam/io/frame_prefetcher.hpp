@@ -1,0 +1,31 @@
+#pragma once
+// Walks the frames [first, last) of an RGB-D dataset in order, decoding up to `prefetch`
+// frames ahead on a background thread (0 = decode inline when next() is called).
+#include <cstddef>
+#include <functional>
+#include <optional>
+
+#include "stillslam/io/background_loader.hpp"
+#include "stillslam/io/rgbd_dataset.hpp"
+
+namespace stillslam {
+
+class FramePrefetcher {
+ public:
+  // `dataset` must outlive the prefetcher. Throws Error when [first, last) is not a range of
+  // the dataset's frames.
+  FramePrefetcher(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
+                  std::size_t first, std::size_t last, std::size_t prefetch);
+  // Any frame source (tests, synthetic data): `load(i)` for i in [first, last).
+  FramePrefetcher(std::function<RgbdFrame(std::size_t)> load, std::size_t first, std::size_t last,
+                  std::size_t prefetch);
+
+  // The next frame, or nullopt at the end. A frame that failed to load rethrows its Error here,
+  // after all earlier frames were returned; the sequence ends with it.
+  std::optional<RgbdFrame> next() { return loader_.next(); }
+
+ private:
+  BackgroundLoader<RgbdFrame> loader_;
+};
+
+}  // namespace stillslam

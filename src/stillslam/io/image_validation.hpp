@@ -1,0 +1,35 @@
+#pragma once
+// Decoding and checking the image files of a sequence. Every failure is an Error naming the
+// image file and what is wrong with it.
+#include <filesystem>
+
+#include <opencv2/core.hpp>
+
+namespace stillslam {
+
+struct ColourImages {
+  cv::Mat bgr;   // CV_8UC3, channel order as cv::imread gives it
+  cv::Mat grey;  // CV_8UC1, converted as ORB-SLAM converts
+};
+
+// An 8-bit colour image of exactly width x height. 3-channel files are the norm; 1-channel
+// (grey) files are accepted and replicated to three channels, 4-channel files lose their alpha.
+// The grey image is what ORB-SLAM2/3 compute from the same file: cv::imread gives the bytes in
+// BGR order, and with Camera.RGB = 1 ORB-SLAM still applies RGB2GRAY to them (BGR2GRAY for
+// Camera.RGB = 0). So for TUM-style settings (RGB = 1) the weights 0.299 / 0.114 of red and
+// blue are swapped with respect to a "true" luminance; stillslam keeps this so its features see
+// the same grey image as ORB-SLAM's.
+ColourImages read_colour_image(const std::filesystem::path& file, int width, int height,
+                               bool colour_order_rgb);
+
+// A 16-bit single-channel depth PNG of exactly width x height, converted to CV_32FC1 metres as
+// raw / depth_map_factor. 0 means "no reading"; 65535 (7-Scenes' invalid marker, and a saturated
+// reading elsewhere) is mapped to 0 too. A depth image without any reading is an error ("empty
+// depth"): it is a broken file, not a frame to track.
+cv::Mat read_depth_image(const std::filesystem::path& file, int width, int height,
+                         double depth_map_factor);
+
+// An 8-bit single-channel image of exactly width x height (EuRoC's cameras are grey).
+cv::Mat read_grey_image(const std::filesystem::path& file, int width, int height);
+
+}  // namespace stillslam

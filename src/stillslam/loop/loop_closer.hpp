@@ -1,0 +1,43 @@
+#pragma once
+// The loop-closing stage: a thin orchestrator over detection (bag of words + consistency),
+// verification (RANSAC transform + guided matching) and correction (fusion, essential graph,
+// global bundle adjustment). One call per keyframe that local mapping finished.
+#include <cstdint>
+#include <functional>
+
+#include "stillslam/loop/keyframe_database.hpp"
+#include "stillslam/loop/loop_corrector.hpp"
+#include "stillslam/loop/loop_detector.hpp"
+#include "stillslam/loop/loop_settings.hpp"
+#include "stillslam/loop/loop_verifier.hpp"
+#include "stillslam/map/map.hpp"
+
+namespace stillslam {
+
+struct LoopReport {
+  std::size_t candidates = 0;
+  bool closed = false;
+  std::uint64_t loop_keyframe = 0;  // the candidate the loop closed with
+  LoopCorrectionReport correction;
+};
+
+class LoopCloser {
+ public:
+  LoopCloser(Map& map, KeyframeDatabase& database, LoopSettings settings);
+
+  // Local mapping must not run concurrently (the system calls this from the mapping thread,
+  // after the keyframe was mapped, as ORB-SLAM2 does by pausing local mapping).
+  LoopReport process(KeyFrame& keyframe);
+  [[nodiscard]] int loops_closed() const { return loops_closed_; }
+
+ private:
+  Map& map_;
+  KeyframeDatabase& database_;
+  LoopSettings settings_;
+  LoopDetector detector_;
+  LoopVerifier verifier_;
+  std::uint64_t last_loop_keyframe_ = 0;
+  int loops_closed_ = 0;
+};
+
+}  // namespace stillslam

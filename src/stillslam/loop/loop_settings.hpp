@@ -1,0 +1,23 @@
+#pragma once
+// Parameters of loop closing, ORB-SLAM2's values as defaults.
+#include "stillslam/optimize/bundle_adjuster.hpp"
+#include "stillslam/optimize/pose_graph_optimizer.hpp"
+
+namespace stillslam {
+
+struct LoopSettings {
+  bool enabled = true;
+  int min_keyframes_between_loops = 10;  // no detection within 10 keyframes of the last loop
+  int min_consistent_groups = 3;         // a candidate must recur in 3 consecutive keyframes
+  int min_bow_matches = 20;              // landmark matches to attempt a transform
+  int min_ransac_inliers = 20;
+  int min_projection_matches = 40;  // matches after guided search to accept the loop
+  float projection_radius = 10.0F;
+  float fusion_radius = 4.0F;
+  int essential_min_covisibility = 100;  // covisibility edges of the essential graph
+  PoseGraphOptions pose_graph;
+  bool global_bundle_adjustment = true;
+  BundleAdjustmentOptions global_ba{.first_pass_iterations = 10, .second_pass = false};
+};
+
+}  // namespace stillslam

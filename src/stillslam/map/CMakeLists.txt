@@ -1,0 +1,1 @@
+target_sources(stillslam PRIVATE frame.cpp keyframe.cpp map_point.cpp map.cpp)

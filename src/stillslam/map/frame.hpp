@@ -1,0 +1,69 @@
+#pragma once
+// One tracked image: its features, the depth measured at each keypoint, and which landmark
+// each keypoint was matched to. Frames are transient; a keyframe copies what it needs.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "stillslam/features/orb_extractor.hpp"
+#include "stillslam/geometry/se3.hpp"
+#include "stillslam/loop/bow_vector.hpp"
+#include "stillslam/map/camera_rig.hpp"
+
+namespace stillslam {
+
+class MapPoint;
+class KeyFrame;
+
+// Per-keypoint measurements shared by frames and keyframes.
+struct FeatureObservations {
+  OrbFeatures features;
+  std::vector<float> depth;    // metres at the keypoint, <= 0 when the sensor has none
+  std::vector<float> u_right;  // u - bf / depth, < 0 when there is no depth (ORB-SLAM2)
+  BowVector bow;               // filled on demand (relocalisation, keyframes)
+  FeatureVector feature_vector;
+
+  [[nodiscard]] std::size_t size() const { return features.size(); }
+  [[nodiscard]] bool has_depth(std::size_t i) const { return depth[i] > 0.0F; }
+};
+
+class Frame {
+ public:
+  Frame(std::uint64_t id, double timestamp, std::shared_ptr<const CameraRig> rig,
+        FeatureObservations observations);
+
+  [[nodiscard]] std::uint64_t id() const { return id_; }
+  [[nodiscard]] double timestamp() const { return timestamp_; }
+  [[nodiscard]] const CameraRig& rig() const { return *rig_; }
+  [[nodiscard]] const std::shared_ptr<const CameraRig>& rig_ptr() const { return rig_; }
+  [[nodiscard]] const FeatureObservations& observations() const { return observations_; }
+  [[nodiscard]] FeatureObservations& observations() { return observations_; }
+  [[nodiscard]] const OrbFeatures& features() const { return observations_.features; }
+  [[nodiscard]] std::size_t size() const { return observations_.size(); }
+
+  // T_camera_world once tracked.
+  [[nodiscard]] const std::optional<SE3>& pose() const { return pose_cw_; }
+  void set_pose(const SE3& pose_cw) { pose_cw_ = pose_cw; }
+  [[nodiscard]] Eigen::Vector3d camera_centre() const { return pose_cw_->inverse().translation(); }
+
+  // Landmark matched to keypoint i (nullptr when none) and whether the last pose optimisation
+  // rejected that match.
+  std::vector<MapPoint*> landmarks;
+  std::vector<bool> outliers;
+
+  // Reference keyframe: the one sharing most landmarks with this frame.
+  KeyFrame* reference_keyframe = nullptr;
+
+  [[nodiscard]] std::size_t matched_landmarks() const;
+  void clear_landmarks();
+
+ private:
+  std::uint64_t id_;
+  double timestamp_;
+  std::shared_ptr<const CameraRig> rig_;
+  FeatureObservations observations_;
+  std::optional<SE3> pose_cw_;
+};
+
+}  // namespace stillslam

@@ -1,0 +1,8 @@
+target_sources(stillslam PRIVATE
+  keyframe_integration.cpp
+  landmark_culling.cpp
+  landmark_triangulation.cpp
+  neighbour_fusion.cpp
+  local_bundle_adjustment.cpp
+  keyframe_culling.cpp
+  local_mapper.cpp)

@@ -1,0 +1,25 @@
+#pragma once
+// Culling of recently created landmarks (ORB-SLAM2's MapPointCulling): a landmark must prove
+// itself in the keyframes after its creation, or it was probably a wrong match — or, in a
+// dynamic scene, something that moved.
+#include <cstdint>
+#include <list>
+
+#include "stillslam/map/map.hpp"
+#include "stillslam/mapping/mapping_settings.hpp"
+
+namespace stillslam {
+
+class RecentLandmarks {
+ public:
+  void add(MapPoint* point) { points_.push_back(point); }
+  // Culls against `current_keyframe_id`; returns how many were marked bad. Write lock held.
+  int cull(Map& map, std::uint64_t current_keyframe_id, const MappingSettings& settings);
+  [[nodiscard]] std::size_t size() const { return points_.size(); }
+  void clear() { points_.clear(); }
+
+ private:
+  std::list<MapPoint*> points_;
+};
+
+}  // namespace stillslam

@@ -1,0 +1,23 @@
+#pragma once
+// New landmarks from matches between the new keyframe and its covisible neighbours (ORB-SLAM2's
+// CreateNewMapPoints, RGB-D/stereo flavour): two-view triangulation where the rays' parallax is
+// better than what the depth sensor gives, otherwise the keypoint's own depth; every candidate
+// must reproject within chi-square bounds in both keyframes and have a consistent scale.
+#include <vector>
+
+#include "stillslam/map/map.hpp"
+#include "stillslam/mapping/mapping_settings.hpp"
+#include "stillslam/matching/landmark_matcher.hpp"
+
+namespace stillslam {
+
+// F_21 with x2^T F_21 x1 = 0 for undistorted pixels of kf1 (x1) and kf2 (x2).
+Eigen::Matrix3d fundamental_between(const KeyFrame& kf1, const KeyFrame& kf2);
+
+// Creates the landmarks; returns them (the caller watches them as recent landmarks).
+// The caller holds the map's write lock.
+std::vector<MapPoint*> triangulate_new_landmarks(Map& map, KeyFrame& keyframe,
+                                                 const LandmarkMatcher& matcher,
+                                                 const MappingSettings& settings);
+
+}  // namespace stillslam

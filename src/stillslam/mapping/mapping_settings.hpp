@@ -1,0 +1,25 @@
+#pragma once
+// Parameters of local mapping, ORB-SLAM2's values as defaults.
+#include "stillslam/optimize/bundle_adjuster.hpp"
+#include "stillslam/solve/triangulation.hpp"
+
+namespace stillslam {
+
+struct MappingSettings {
+  // Recent-landmark culling: a new landmark must be found in at least this fraction of the
+  // frames that should have seen it, and by min_observations keyframes within 2 keyframes.
+  double min_found_ratio = 0.25;
+  int min_observations = 3;           // RGB-D/stereo: 3 (monocular: 2)
+  int triangulation_neighbours = 10;  // best covisibles to triangulate against (mono: 20)
+  solve::TriangulationSettings triangulation;
+  int fusion_neighbours = 10;        // first-order neighbours for fusion
+  int fusion_second_neighbours = 5;  // their best covisibles added
+  float fusion_radius = 3.0F;
+  BundleAdjustmentOptions local_ba;
+  // Keyframe culling: a keyframe is redundant when this fraction of its landmarks are seen by
+  // at least `redundant_observers` other keyframes at the same or a finer scale.
+  double redundant_fraction = 0.9;
+  int redundant_observers = 3;
+};
+
+}  // namespace stillslam

@@ -1,0 +1,1 @@
+target_sources(stillslam PRIVATE landmark_matcher.cpp)

@@ -1,0 +1,1 @@
+target_sources(stillslam PRIVATE image_undistorter.cpp rgbd_odometry_tracker.cpp)

@@ -1,0 +1,7 @@
+target_sources(stillslam PRIVATE
+  se3_manifold.cpp
+  se3_jacobians.cpp
+  reprojection_cost.cpp
+  pose_optimizer.cpp
+  bundle_adjuster.cpp
+  pose_graph_optimizer.cpp)

@@ -1,0 +1,1 @@
+target_sources(stillslam PRIVATE svg_plot.cpp run_report.cpp)

@@ -1,0 +1,226 @@
+#include "stillslam/report/run_report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <fstream>
+#include <map>
+
+#include "stillslam/eval/ate.hpp"
+#include "stillslam/io/trajectory_io.hpp"
+#include "stillslam/report/svg_plot.hpp"
+#include "stillslam/util/atomic_file.hpp"
+#include "stillslam/util/error.hpp"
+
+namespace stillslam {
+namespace {
+
+constexpr std::array<const char*, 3> kAxisNames = {"x", "y", "z"};
+constexpr std::array<const char*, 8> kPalette = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+                                                 "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+
+nlohmann::json read_json(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) {
+    throw Error(file, "cannot open");
+  }
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& error) {
+    throw Error(file, std::string("not valid JSON: ") + error.what());
+  }
+}
+
+// Axes ordered by the ground truth's (or estimate's) extent, largest first: the "top" view shows
+// the two largest, the side view the largest against the smallest (the vertical axis of a
+// hand-held sequence is the one that moves least; the choice is stated on the page).
+std::array<int, 3> axes_by_extent(const Trajectory& trajectory) {
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300);
+  Eigen::Vector3d high = Eigen::Vector3d::Constant(-1e300);
+  for (const auto& pose : trajectory) {
+    low = low.cwiseMin(pose.pose.translation());
+    high = high.cwiseMax(pose.pose.translation());
+  }
+  std::array<int, 3> axes = {0, 1, 2};
+  const Eigen::Vector3d extent = high - low;
+  std::stable_sort(axes.begin(), axes.end(),
+                   [&extent](int a, int b) { return extent[a] > extent[b]; });
+  return axes;
+}
+
+PlotSeries position_series(const Trajectory& trajectory, int x_axis, int y_axis, std::string label,
+                           std::string colour) {
+  PlotSeries series{std::move(label), std::move(colour), {}, {}};
+  for (const auto& pose : trajectory) {
+    series.x.push_back(pose.pose.translation()[x_axis]);
+    series.y.push_back(pose.pose.translation()[y_axis]);
+  }
+  return series;
+}
+
+std::string trajectory_views(const Trajectory& estimate, const std::optional<Trajectory>& truth) {
+  const auto axes = axes_by_extent(truth ? *truth : estimate);
+  std::string html;
+  const std::array<std::pair<int, int>, 2> views = {std::pair{axes[0], axes[1]},
+                                                    std::pair{axes[0], axes[2]}};
+  const std::array<const char*, 2> names = {"top view", "side view"};
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    const auto [x_axis, y_axis] = views[v];
+    SvgLinePlot plot(
+        {fmt::format("Trajectory, {} ({}-{})", names[v], kAxisNames[x_axis], kAxisNames[y_axis]),
+         fmt::format("{} [m]", kAxisNames[x_axis]), fmt::format("{} [m]", kAxisNames[y_axis]), 560,
+         420, true});
+    if (truth) {
+      plot.add(position_series(*truth, x_axis, y_axis, "ground truth", "#444"));
+    }
+    plot.add(position_series(estimate, x_axis, y_axis, truth ? "estimate (aligned)" : "estimate",
+                             kPalette[0]));
+    html += plot.render();
+  }
+  return html;
+}
+
+std::string error_plot(const AteResult& ate) {
+  SvgLinePlot plot({"Translational error over time (after alignment)", "time [s]", "error [m]",
+                    1140, 300, false});
+  PlotSeries series{"|t_gt - t_est|", kPalette[1], {}, {}};
+  const double t0 = ate.errors.empty() ? 0.0 : ate.errors.front().timestamp;
+  for (const auto& error : ate.errors) {
+    series.x.push_back(error.timestamp - t0);
+    series.y.push_back(error.error);
+  }
+  plot.add(std::move(series));
+  return plot.render();
+}
+
+std::string timing_plot(const nlohmann::json& stats) {
+  std::map<std::string, PlotSeries> by_stage;
+  if (stats.contains("frames")) {
+    for (const auto& frame : stats["frames"]) {
+      const double index = frame.value("index", 0.0);
+      for (const auto& [stage, ms] : frame["timings_ms"].items()) {
+        auto& series = by_stage[stage];
+        series.label = stage;
+        series.x.push_back(index);
+        series.y.push_back(ms.get<double>());
+      }
+    }
+  }
+  SvgLinePlot plot({"Per-stage time per frame", "frame", "ms", 1140, 320, false});
+  std::size_t colour = 0;
+  for (auto& [stage, series] : by_stage) {
+    series.colour = kPalette[colour++ % kPalette.size()];
+    plot.add(std::move(series));
+  }
+  return plot.render();
+}
+
+std::string statistics_row(const std::string& name, const nlohmann::json& s, double scale,
+                           const std::string& unit) {
+  return fmt::format(
+      "<tr><td>{}</td><td>{}</td><td>{:.4f}</td><td>{:.4f}</td><td>{:.4f}</td><td>{:.4f}</td>"
+      "<td>{:.4f}</td><td>{:.4f}</td><td>{}</td></tr>\n",
+      name, s.value("pairs", 0), scale * s.value("rmse", 0.0), scale * s.value("mean", 0.0),
+      scale * s.value("median", 0.0), scale * s.value("std", 0.0), scale * s.value("min", 0.0),
+      scale * s.value("max", 0.0), unit);
+}
+
+std::string metrics_table(const nlohmann::json& metrics) {
+  std::string html =
+      "<table><tr><th>metric</th><th>pairs</th><th>rmse</th><th>mean</th><th>median</th>"
+      "<th>std</th><th>min</th><th>max</th><th>unit</th></tr>\n";
+  html += statistics_row("ATE", metrics["ate"], 1.0, "m");
+  const auto& rpe = metrics["rpe"];
+  const std::string per =
+      fmt::format("per {} {}", rpe.value("delta", 1.0), rpe.value("unit", std::string("s")));
+  html += statistics_row("RPE translation", rpe["translation"], 1.0, "m " + per);
+  html += statistics_row("RPE rotation", rpe["rotation"], 1.0, "deg " + per);
+  return html + "</table>\n";
+}
+
+std::string stage_table(const nlohmann::json& stats) {
+  std::string html =
+      "<table><tr><th>stage</th><th>frames</th><th>median ms</th><th>p95 ms</th><th>mean ms</th>"
+      "<th>max ms</th></tr>\n";
+  if (stats.contains("summary") && stats["summary"].contains("stage_ms")) {
+    for (const auto& [stage, s] : stats["summary"]["stage_ms"].items()) {
+      html += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td>{:.2f}</td><td>{:.2f}</td><td>{:.2f}</td><td>{:.2f}"
+          "</td></tr>\n",
+          stage, s.value("count", 0), s.value("median", 0.0), s.value("p95", 0.0),
+          s.value("mean", 0.0), s.value("max", 0.0));
+    }
+  }
+  return html + "</table>\n";
+}
+
+}  // namespace
+
+RunReportInput read_run_directory(const std::filesystem::path& run_dir) {
+  if (!std::filesystem::is_directory(run_dir)) {
+    throw Error(run_dir, "not a directory (expected the --out folder of `stillslam run`)");
+  }
+  RunReportInput input;
+  input.title = std::filesystem::absolute(run_dir).lexically_normal().filename().string();
+  input.estimate = read_tum_trajectory(run_dir / "trajectory.txt");
+  input.stats = read_json(run_dir / "stats.json");
+  if (std::filesystem::exists(run_dir / "groundtruth.txt")) {
+    input.ground_truth = read_tum_trajectory(run_dir / "groundtruth.txt");
+  }
+  if (std::filesystem::exists(run_dir / "metrics.json")) {
+    input.metrics = read_json(run_dir / "metrics.json");
+  }
+  return input;
+}
+
+std::string render_run_report(const RunReportInput& input) {
+  std::string html = fmt::format(
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>stillslam run: {0}</title>\n"
+      "<style>body{{font-family:sans-serif;margin:24px;max-width:1180px}}"
+      "table{{border-collapse:collapse;margin:8px 0 20px}}td,th{{border:1px solid #ccc;"
+      "padding:3px 8px;text-align:right}}td:first-child,th:first-child{{text-align:left}}"
+      "svg{{margin:4px}}</style></head><body>\n<h1>stillslam run: {0}</h1>\n",
+      input.title);
+  const auto& run = input.stats.value("run", nlohmann::json::object());
+  const auto& summary = input.stats.value("summary", nlohmann::json::object());
+  html += fmt::format(
+      "<p>dataset <code>{}</code>, tracker <b>{}</b>, {} frames: {} tracked, {} lost, {} dropped;"
+      " {:.1f} fps over {:.1f} s.</p>\n",
+      run.value("dataset", std::string("?")), run.value("tracker", std::string("?")),
+      summary.value("frames", 0), summary.value("tracked", 0), summary.value("lost", 0),
+      summary.value("dropped", 0), summary.value("fps", 0.0), summary.value("wall_s", 0.0));
+
+  Trajectory shown = input.estimate;
+  std::optional<AteResult> ate;
+  if (input.ground_truth && input.estimate.size() >= 2) {
+    ate = compute_ate(*input.ground_truth, input.estimate);
+    for (auto& pose : shown) {
+      pose.pose.set_translation(ate->alignment * pose.pose.translation());
+    }
+  }
+  html += "<h2>Accuracy</h2>\n";
+  if (input.metrics) {
+    html += metrics_table(*input.metrics);
+  } else {
+    html += "<p>No ground truth: no metrics.</p>\n";
+  }
+  html += "<h2>Trajectory</h2>\n" + trajectory_views(shown, input.ground_truth);
+  html +=
+      "<p>Views: the top view shows the two axes along which the ground truth moves most, the "
+      "side view the first of them against the axis along which it moves least.</p>\n";
+  if (ate) {
+    html += error_plot(*ate);
+  }
+  html += "<h2>Timing</h2>\n" + stage_table(input.stats) + timing_plot(input.stats);
+  html += "</body></html>\n";
+  return html;
+}
+
+std::filesystem::path write_run_report(const std::filesystem::path& run_dir) {
+  const auto out = run_dir / "report.html";
+  write_file_atomically(out, render_run_report(read_run_directory(run_dir)));
+  return out;
+}
+
+}  // namespace stillslam

@@ -1,0 +1,15 @@
+target_sources(stillslam PRIVATE
+  class_policy.cpp
+  coco_classes.cpp
+  decoders.cpp
+  detection.cpp
+  detection_drawing.cpp
+  image_transform.cpp
+  model_registry.cpp
+  nms.cpp
+  object_detector.cpp
+  sha256.cpp)
+# default_models_dir() looks for models relative to the repository the binary was built from.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/model_registry.cpp
+  TARGET_DIRECTORY stillslam PROPERTIES
+  COMPILE_DEFINITIONS "STILLSLAM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

@@ -1,0 +1,1 @@
+target_sources(stillslam PRIVATE setting_value.cpp settings_registry.cpp settings.cpp)

@@ -1,0 +1,93 @@
+#pragma once
+// Typed settings of a run. ORB-SLAM2/3 settings files (OpenCV FileStorage %YAML:1.0) fill the
+// camera, depth and ORB sections unchanged; stillslam's own options live in the same file under
+// their own keys and can be overridden from the command line with the same names.
+#include <filesystem>
+#include <initializer_list>
+#include <map>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "stillslam/camera/pinhole_camera.hpp"
+#include "stillslam/features/orb_settings.hpp"
+
+namespace stillslam {
+
+// Camera.type: ORB-SLAM3's "PinHole" (distorted pinhole) or "Rectified" (ideal pinhole: the
+// distortion coefficients are ignored, as ORB-SLAM3 does). Fisheye models are not supported.
+enum class CameraModel { pinhole, rectified };
+
+struct CameraSettings {
+  CameraModel model = CameraModel::pinhole;  // Camera.type
+  PinholeCamera camera;  // Camera.fx fy cx cy k1 k2 p1 p2 k3 width height (or Camera1.*)
+  double fps = 30.0;     // Camera.fps
+  double bf = 40.0;      // Camera.bf: baseline (m) times fx, the stereo/RGB-D "virtual baseline"
+  bool colour_order_rgb = true;  // Camera.RGB: 1 = images are RGB, 0 = BGR (ORB-SLAM's meaning)
+};
+
+struct DepthSettings {
+  double depth_map_factor = 5000.0;  // DepthMapFactor: raw 16-bit value / factor = metres
+  double th_depth = 40.0;            // ThDepth: close/far point threshold in baselines
+};
+
+// Which tracker drives `stillslam run`.
+// slam: the ORB-SLAM-class system; rgbd_odometry: the dense odometry baseline.
+enum class TrackerKind { slam, rgbd_odometry };
+
+struct RgbdOdometrySettings {
+  double min_depth = 0.2;           // RgbdOdometry.minDepth (m): nearer depth is ignored
+  double max_depth = 4.0;           // RgbdOdometry.maxDepth (m): farther depth is ignored
+  double max_depth_diff = 0.07;     // RgbdOdometry.maxDepthDiff (m): correspondence gate
+  int max_points_part_percent = 7;  // RgbdOdometry.maxPointsPartPercent: passed to cv::rgbd / 100
+};
+
+struct RunSettings {
+  TrackerKind tracker = TrackerKind::slam;   // Run.tracker
+  int prefetch_frames = 4;                   // Run.prefetchFrames: 0 disables prefetch
+  double association_max_difference = 0.02;  // Run.associationMaxDifference (s)
+  // Loop.vocabulary: the bag-of-words vocabulary file; empty = the one shipped with stillslam.
+  std::filesystem::path vocabulary;
+  bool loop_closing = true;  // Loop.enabled: 0 turns loop detection and correction off
+};
+
+struct Settings {
+  CameraSettings camera;
+  DepthSettings depth;
+  OrbExtractorSettings orb;
+  RgbdOdometrySettings rgbd_odometry;
+  RunSettings run;
+
+  std::filesystem::path source_file;  // empty when built from defaults
+  // Primary names (see describe()) of the keys that the file or an override set; every other
+  // key holds its default. Lets a consumer insist on a key, see require_keys().
+  std::set<std::string> keys_given;
+};
+
+struct SettingsLoadResult {
+  Settings settings;
+  std::vector<std::string> warnings;  // e.g. unknown keys, each naming the file and key
+};
+
+// Reads an ORB-SLAM2/ORB-SLAM3 settings file. Throws stillslam::Error naming the file and key
+// for unreadable files, wrong types and invalid values (negative focal length, zero depth
+// factor, ...). Unknown keys are reported as warnings, not errors.
+SettingsLoadResult load_settings(const std::filesystem::path& file);
+
+// Applies "Key=Value" overrides (same key names as the file) on top of `settings`.
+// Throws stillslam::Error naming the key for unknown keys and invalid values.
+void apply_overrides(Settings& settings, const std::vector<std::string>& key_values);
+
+// Every key with its current value, for stats.json and --help text. Values are printed so that
+// apply_overrides() with them reproduces the settings exactly (shortest round-trip doubles).
+std::map<std::string, std::string> describe(const Settings& settings);
+
+// One line of documentation per key ("Camera.fx: focal length ... (ORB-SLAM3: Camera1.fx)").
+std::map<std::string, std::string> describe_keys();
+
+// Throws stillslam::Error naming the settings file and the first key of `keys` (primary or
+// ORB-SLAM3 name) that neither the file nor an override set, e.g. DepthMapFactor for RGB-D runs.
+void require_keys(const Settings& settings, std::initializer_list<std::string_view> keys);
+
+}  // namespace stillslam

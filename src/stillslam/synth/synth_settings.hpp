@@ -1,0 +1,70 @@
+#pragma once
+// Settings of the synthetic RGB-D sequence generator (`stillslam synth`). Everything that shapes
+// the output is here, so a (settings, seed) pair names one sequence byte for byte.
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "stillslam/camera/pinhole_camera.hpp"
+
+namespace stillslam::synth {
+
+// What happens in the room.
+enum class SynthScenario {
+  static_scene,  // "static": nothing moves but the camera
+  dynamic,       // "dynamic": people-like cylinders and a cart walk across the view
+  loop,          // "loop": static room, the camera circles it once and revisits its start
+};
+
+// "static", "dynamic" or "loop".
+std::string_view to_string(SynthScenario scenario);
+// Inverse of to_string; throws stillslam::Error naming the value for anything else.
+SynthScenario parse_scenario(std::string_view name);
+
+// Kinect-like depth errors, off by default (exact depth). The axial noise model is
+// sigma(z) = base + quadratic * (z - 0.4)^2 metres (Nguyen, Izadi, Lovell 2012, eq. 7);
+// quantisation is that of a structured-light sensor, uniform in disparity d = bf / z.
+struct DepthNoiseSettings {
+  bool enabled = false;
+  double sigma_base = 0.0012;           // m
+  double sigma_quadratic = 0.0019;      // m per m^2
+  double disparity_bf = 0.075 * 580.0;  // Kinect v1 baseline (m) times focal (px)
+  double disparity_step = 1.0 / 8.0;    // px: the Kinect reports 1/8-pixel disparities
+  double min_depth = 0.45;              // m: closer surfaces read as 0
+  double grazing_cosine = 0.1;          // |cos(view, normal)| below this reads as 0
+};
+
+struct SynthSettings {
+  SynthScenario scenario = SynthScenario::dynamic;
+  int frames = 900;
+  double fps = 30.0;
+  std::uint64_t seed = 1;
+  int width = 640;
+  int height = 480;
+  // TUM fr1-like intrinsics without distortion; pixel centres at integer coordinates.
+  double fx = 525.0;
+  double fy = 525.0;
+  double cx = 319.5;
+  double cy = 239.5;
+  double depth_factor = 5000.0;     // stored uint16 = round(z * depth_factor), as in TUM
+  double max_depth = 7.0;           // m: farther hits are stored as 0 (the room fits inside)
+  double start_timestamp = 1000.0;  // s: timestamp of frame 0; frame k is at start + k / fps
+  int static_boxes = 6;             // boxes standing along the short walls (some may not fit)
+  int moving_objects = 3;           // used by the dynamic scenario only, 0..3
+  double texel_size = 0.003;        // m: texture resolution on every surface
+  bool edge_supersampling = true;   // 2x2 samples for colour where the visible surface changes
+  // Mip-mapped, anisotropic texture lookups (anti-aliased); false reads the finest level at the
+  // hit point only, which aliases, and exists to measure what the filtering buys.
+  bool texture_filtering = true;
+  DepthNoiseSettings depth_noise;
+
+  // Throws stillslam::Error naming the field and the problem.
+  void validate() const;
+  [[nodiscard]] PinholeCamera camera() const;
+  // The same field of view at another resolution (intrinsics scaled), for fast tests.
+  [[nodiscard]] SynthSettings with_image_size(int new_width, int new_height) const;
+  // Duration covered by the frames, frames / fps seconds.
+  [[nodiscard]] double duration() const { return frames / fps; }
+};
+
+}  // namespace stillslam::synth

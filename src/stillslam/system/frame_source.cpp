@@ -1,0 +1,112 @@
+#include "stillslam/system/frame_source.hpp"
+
+#include <chrono>
+
+#include "stillslam/io/frame_prefetcher.hpp"
+#include "stillslam/util/error.hpp"
+
+namespace stillslam {
+namespace {
+
+class SequentialFrameSource final : public FrameSource {
+ public:
+  SequentialFrameSource(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
+                        FrameRange range, std::size_t prefetch)
+      : prefetcher_(dataset, expect, range.first, range.end, prefetch) {}
+
+  std::optional<RgbdFrame> next() override { return prefetcher_.next(); }
+  [[nodiscard]] std::size_t dropped() const override { return 0; }
+
+ private:
+  FramePrefetcher prefetcher_;
+};
+
+class PlaybackFrameSource final : public FrameSource {
+ public:
+  PlaybackFrameSource(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
+                      FrameRange range, double rate)
+      : worker_([this, &dataset, expect, range, rate](const std::stop_token& stop) {
+          produce(stop, dataset, expect, range, rate);
+        }) {}
+
+  ~PlaybackFrameSource() override { worker_.request_stop(); }
+
+  std::optional<RgbdFrame> next() override {
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [this] { return slot_.has_value() || finished_; });
+    if (slot_) {
+      std::optional<RgbdFrame> frame = std::move(slot_);
+      slot_.reset();
+      return frame;
+    }
+    if (error_) {
+      std::rethrow_exception(std::exchange(error_, nullptr));
+    }
+    return std::nullopt;
+  }
+
+  [[nodiscard]] std::size_t dropped() const override {
+    std::scoped_lock lock(mutex_);
+    return dropped_;
+  }
+
+ private:
+  void produce(const std::stop_token& stop, const RgbdDataset& dataset,
+               const RgbdImageExpectations& expect, FrameRange range, double rate) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    const double first_timestamp = dataset.record(range.first).timestamp;
+    try {
+      for (std::size_t index = range.first; index < range.end && !stop.stop_requested(); ++index) {
+        const double offset_s = (dataset.record(index).timestamp - first_timestamp) / rate;
+        const auto due = start + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(offset_s));
+        {
+          std::unique_lock lock(mutex_);
+          wake_.wait_until(lock, stop, due, [] { return false; });
+        }
+        RgbdFrame frame = dataset.load(index, expect);
+        std::scoped_lock lock(mutex_);
+        if (slot_) {
+          ++dropped_;  // the tracker was still busy with an older frame
+        }
+        slot_ = std::move(frame);
+        ready_.notify_one();
+      }
+    } catch (...) {
+      std::scoped_lock lock(mutex_);
+      error_ = std::current_exception();
+    }
+    std::scoped_lock lock(mutex_);
+    finished_ = true;
+    ready_.notify_one();
+  }
+
+  mutable std::mutex mutex_;
+  std::condition_variable ready_;
+  std::condition_variable_any wake_;  // interruptible by the stop token
+  std::optional<RgbdFrame> slot_;
+  std::size_t dropped_ = 0;
+  bool finished_ = false;
+  std::exception_ptr error_;
+  std::jthread worker_;  // last: starts after every member it uses exists
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> make_sequential_source(const RgbdDataset& dataset,
+                                                    const RgbdImageExpectations& expect,
+                                                    FrameRange range, std::size_t prefetch) {
+  return std::make_unique<SequentialFrameSource>(dataset, expect, range, prefetch);
+}
+
+std::unique_ptr<FrameSource> make_playback_source(const RgbdDataset& dataset,
+                                                  const RgbdImageExpectations& expect,
+                                                  FrameRange range, double rate) {
+  if (!(rate > 0.0)) {
+    throw Error("--playback-rate must be positive, got " + std::to_string(rate));
+  }
+  return std::make_unique<PlaybackFrameSource>(dataset, expect, range, rate);
+}
+
+}  // namespace stillslam

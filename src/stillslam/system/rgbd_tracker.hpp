@@ -1,0 +1,66 @@
+#pragma once
+// What `stillslam run` drives: anything that takes RGB-D frames in order and returns a pose.
+// The cv::rgbd odometry baseline implements it today; the SLAM system implements it next.
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "stillslam/geometry/se3.hpp"
+#include "stillslam/io/rgbd_dataset.hpp"
+
+namespace stillslam {
+
+enum class TrackingState { not_initialised, ok, lost };
+
+[[nodiscard]] inline const char* to_string(TrackingState state) {
+  switch (state) {
+    case TrackingState::not_initialised:
+      return "not_initialised";
+    case TrackingState::ok:
+      return "ok";
+    case TrackingState::lost:
+      return "lost";
+  }
+  return "unknown";
+}
+
+// Wall time of one named stage of one frame, in milliseconds.
+struct StageTime {
+  std::string stage;
+  double ms = 0.0;
+};
+
+struct TrackingResult {
+  TrackingState state = TrackingState::not_initialised;
+  std::optional<SE3> pose;  // T_world_camera, when the tracker has one for this frame
+  bool is_keyframe = false;
+  int features = 0;  // features (or valid pixels) the tracker used
+  std::vector<StageTime> stage_times;
+};
+
+class RgbdTracker {
+ public:
+  RgbdTracker() = default;
+  RgbdTracker(const RgbdTracker&) = delete;
+  RgbdTracker& operator=(const RgbdTracker&) = delete;
+  virtual ~RgbdTracker() = default;
+
+  [[nodiscard]] virtual std::string name() const = 0;
+  virtual TrackingResult track(const RgbdFrame& frame) = 0;
+  // Final keyframe poses (after any global optimisation), camera-to-world.
+  [[nodiscard]] virtual Trajectory keyframe_trajectory() const = 0;
+  // Every tracked frame's final pose, when the tracker refines poses after the fact (bundle
+  // adjustment, loop closing move the keyframes a frame was tracked against); nullopt when the
+  // per-frame poses returned by track() are final.
+  [[nodiscard]] virtual std::optional<Trajectory> refined_trajectory() const {
+    return std::nullopt;
+  }
+  // Named totals for stats.json (keyframes, landmarks, loops closed, ...).
+  [[nodiscard]] virtual std::map<std::string, double> counters() const { return {}; }
+  // Stops background work; the tracker's results are final afterwards.
+  virtual void shutdown() {}
+};
+
+}  // namespace stillslam

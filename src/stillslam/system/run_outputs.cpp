@@ -1,0 +1,87 @@
+#include "stillslam/system/run_outputs.hpp"
+
+#include <fmt/format.h>
+
+#include "stillslam/eval/ate.hpp"
+#include "stillslam/eval/evaluation_json.hpp"
+#include "stillslam/eval/rpe.hpp"
+#include "stillslam/io/trajectory_io.hpp"
+#include "stillslam/util/atomic_file.hpp"
+#include "stillslam/util/error.hpp"
+
+namespace stillslam {
+namespace {
+
+// RPE per second, the TUM benchmark's usual figure; a run shorter than that (a few frames)
+// falls back to RPE per frame rather than failing.
+RpeResult relative_pose_error(const Trajectory& ground_truth, const Trajectory& estimate) {
+  try {
+    return compute_rpe(ground_truth, estimate);
+  } catch (const Error&) {
+    RpeOptions per_frame;
+    per_frame.unit = DeltaUnit::frames;
+    return compute_rpe(ground_truth, estimate, per_frame);
+  }
+}
+
+}  // namespace
+
+std::optional<nlohmann::json> write_run_outputs(const std::filesystem::path& out_dir,
+                                                const RunOutput& output,
+                                                const RunDescription& description,
+                                                const std::optional<Trajectory>& ground_truth) {
+  write_tum_trajectory(out_dir / RunFiles::trajectory, output.trajectory);
+  write_tum_trajectory(out_dir / RunFiles::keyframes, output.keyframes);
+
+  nlohmann::json stats;
+  stats["run"] = {
+      {"dataset", description.dataset.string()},
+      {"settings_file", description.settings_file.string()},
+      {"tracker", description.tracker},
+      {"deterministic", description.deterministic},
+      {"playback_rate", description.playback_rate ? nlohmann::json(*description.playback_rate)
+                                                  : nlohmann::json(nullptr)}};
+  stats["settings"] = description.settings;
+  stats["summary"] = output.statistics.summary_json();
+  stats["summary"]["tracker"] = output.tracker_counters;
+  stats["frames"] = output.statistics.frames_json();
+  write_file_atomically(out_dir / RunFiles::stats, stats.dump(1));
+
+  if (!ground_truth || output.trajectory.size() < 2) {
+    return std::nullopt;
+  }
+  write_tum_trajectory(out_dir / RunFiles::ground_truth, *ground_truth);
+  const AteResult ate = compute_ate(*ground_truth, output.trajectory);
+  const RpeResult rpe = relative_pose_error(*ground_truth, output.trajectory);
+  nlohmann::json metrics = to_json(ate, rpe);
+  write_file_atomically(out_dir / RunFiles::metrics, metrics.dump(2));
+  return metrics;
+}
+
+std::string summary_line(const RunOutput& output, const std::optional<nlohmann::json>& metrics) {
+  const auto& statistics = output.statistics;
+  const auto stages = statistics.stage_summaries();
+  const auto track = stages.find("track_total");
+  const double median_track_ms = track == stages.end() ? 0.0 : track->second.median;
+  const double fps =
+      statistics.wall_seconds() > 0.0
+          ? static_cast<double>(statistics.frames().size()) / statistics.wall_seconds()
+          : 0.0;
+  std::string line;
+  if (metrics) {
+    const auto& ate = (*metrics)["ate"];
+    const auto& rpe = (*metrics)["rpe"];
+    line +=
+        fmt::format("ATE RMSE {:.4f} m over {} poses | RPE {:.4f} m, {:.3f} deg per {} {} | ",
+                    ate["rmse"].get<double>(), ate["pairs"].get<std::size_t>(),
+                    rpe["translation"]["rmse"].get<double>(), rpe["rotation"]["rmse"].get<double>(),
+                    rpe["delta"].get<double>(), rpe["unit"].get<std::string>());
+  }
+  line += fmt::format(
+      "{} frames: {} tracked, {} lost, {} dropped | tracking median {:.1f} ms | {:.1f} fps",
+      statistics.frames().size(), statistics.count(TrackingState::ok),
+      statistics.count(TrackingState::lost), statistics.dropped_frames(), median_track_ms, fps);
+  return line;
+}
+
+}  // namespace stillslam

@@ -1,0 +1,96 @@
+#include "stillslam/system/run_statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace stillslam {
+namespace {
+
+double quantile_of_sorted(const std::vector<double>& sorted, double q) {
+  const double position = q * static_cast<double>(sorted.size() - 1);
+  const auto lower = static_cast<std::size_t>(std::floor(position));
+  const auto upper = std::min(lower + 1, sorted.size() - 1);
+  const double fraction = position - static_cast<double>(lower);
+  return sorted[lower] + fraction * (sorted[upper] - sorted[lower]);
+}
+
+nlohmann::json to_json(const TimingSummary& summary) {
+  return {{"count", summary.count},
+          {"mean", summary.mean},
+          {"median", summary.median},
+          {"p95", summary.p95},
+          {"max", summary.max}};
+}
+
+}  // namespace
+
+TimingSummary summarise(std::vector<double> values) {
+  TimingSummary summary;
+  if (values.empty()) {
+    return summary;
+  }
+  std::sort(values.begin(), values.end());
+  summary.count = values.size();
+  summary.mean =
+      std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+  summary.median = quantile_of_sorted(values, 0.5);
+  summary.p95 = quantile_of_sorted(values, 0.95);
+  summary.max = values.back();
+  return summary;
+}
+
+std::size_t RunStatistics::count(TrackingState state) const {
+  return static_cast<std::size_t>(std::count_if(
+      frames_.begin(), frames_.end(), [state](const FrameRecord& r) { return r.state == state; }));
+}
+
+std::map<std::string, TimingSummary> RunStatistics::stage_summaries() const {
+  std::map<std::string, std::vector<double>> by_stage;
+  for (const auto& frame : frames_) {
+    for (const auto& stage : frame.stage_times) {
+      by_stage[stage.stage].push_back(stage.ms);
+    }
+  }
+  std::map<std::string, TimingSummary> summaries;
+  for (auto& [stage, values] : by_stage) {
+    summaries[stage] = summarise(std::move(values));
+  }
+  return summaries;
+}
+
+nlohmann::json RunStatistics::frames_json() const {
+  auto frames = nlohmann::json::array();
+  for (const auto& frame : frames_) {
+    nlohmann::json timings = nlohmann::json::object();
+    for (const auto& stage : frame.stage_times) {
+      timings[stage.stage] = stage.ms;
+    }
+    frames.push_back({{"index", frame.index},
+                      {"timestamp", frame.timestamp},
+                      {"state", to_string(frame.state)},
+                      {"keyframe", frame.is_keyframe},
+                      {"features", frame.features},
+                      {"timings_ms", timings}});
+  }
+  return frames;
+}
+
+nlohmann::json RunStatistics::summary_json() const {
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& [stage, summary] : stage_summaries()) {
+    stages[stage] = to_json(summary);
+  }
+  const double fps =
+      wall_seconds_ > 0.0 ? static_cast<double>(frames_.size()) / wall_seconds_ : 0.0;
+  return {{"frames", frames_.size()},
+          {"tracked", count(TrackingState::ok)},
+          {"lost", count(TrackingState::lost)},
+          {"not_initialised", count(TrackingState::not_initialised)},
+          {"dropped", dropped_frames_},
+          {"wall_s", wall_seconds_},
+          {"fps", fps},
+          {"stage_ms", stages}};
+}
+
+}  // namespace stillslam

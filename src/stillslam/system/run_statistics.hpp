@@ -1,0 +1,55 @@
+#pragma once
+// Per-frame records of a run and their summaries (median and p95 per stage), for stats.json.
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "stillslam/system/rgbd_tracker.hpp"
+
+namespace stillslam {
+
+struct FrameRecord {
+  std::size_t index = 0;
+  double timestamp = 0.0;
+  TrackingState state = TrackingState::not_initialised;
+  bool is_keyframe = false;
+  int features = 0;
+  std::vector<StageTime> stage_times;  // includes "load" and "track_total"
+};
+
+struct TimingSummary {
+  std::size_t count = 0;
+  double mean = 0.0;
+  double median = 0.0;
+  double p95 = 0.0;
+  double max = 0.0;
+};
+
+// Median and 95th percentile with linear interpolation between order statistics (numpy's default).
+TimingSummary summarise(std::vector<double> values);
+
+class RunStatistics {
+ public:
+  void add(FrameRecord record) { frames_.push_back(std::move(record)); }
+  void set_dropped_frames(std::size_t dropped) { dropped_frames_ = dropped; }
+  void set_wall_seconds(double seconds) { wall_seconds_ = seconds; }
+
+  [[nodiscard]] const std::vector<FrameRecord>& frames() const { return frames_; }
+  [[nodiscard]] std::size_t dropped_frames() const { return dropped_frames_; }
+  [[nodiscard]] double wall_seconds() const { return wall_seconds_; }
+  [[nodiscard]] std::size_t count(TrackingState state) const;
+  [[nodiscard]] std::map<std::string, TimingSummary> stage_summaries() const;
+
+  [[nodiscard]] nlohmann::json frames_json() const;
+  [[nodiscard]] nlohmann::json summary_json() const;
+
+ private:
+  std::vector<FrameRecord> frames_;
+  std::size_t dropped_frames_ = 0;
+  double wall_seconds_ = 0.0;
+};
+
+}  // namespace stillslam

@@ -1,0 +1,65 @@
+#include "stillslam/system/sequence_runner.hpp"
+
+#include <algorithm>
+
+#include "stillslam/system/frame_source.hpp"
+#include "stillslam/util/stopwatch.hpp"
+
+namespace stillslam {
+
+RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
+                       RgbdTracker& tracker, const RunOptions& options,
+                       const ProgressCallback& progress) {
+  const std::size_t end =
+      options.max_frames ? std::min(*options.max_frames, dataset.size()) : dataset.size();
+  const FrameRange range{0, end};
+  const auto source = options.playback_rate
+                          ? make_playback_source(dataset, expect, range, *options.playback_rate)
+                          : make_sequential_source(dataset, expect, range, options.prefetch_frames);
+
+  RunOutput output;
+  const Stopwatch wall;
+  std::size_t handled = 0;
+  while (true) {
+    Stopwatch stage;
+    std::optional<RgbdFrame> frame = source->next();
+    if (!frame) {
+      break;
+    }
+    const double load_ms = stage.elapsed_ms();
+    stage.restart();
+    TrackingResult result = tracker.track(*frame);
+    const double track_ms = stage.elapsed_ms();
+
+    FrameRecord record;
+    record.index = frame->index;
+    record.timestamp = frame->timestamp;
+    record.state = result.state;
+    record.is_keyframe = result.is_keyframe;
+    record.features = result.features;
+    record.stage_times.push_back({"load", load_ms});
+    for (auto& stage_time : result.stage_times) {
+      record.stage_times.push_back(std::move(stage_time));
+    }
+    record.stage_times.push_back({"track_total", track_ms});
+    output.statistics.add(std::move(record));
+    if (result.pose) {
+      output.trajectory.push_back({frame->timestamp, *result.pose});
+    }
+    ++handled;
+    if (progress) {
+      progress(handled, end);
+    }
+  }
+  tracker.shutdown();
+  if (auto refined = tracker.refined_trajectory()) {
+    output.trajectory = std::move(*refined);
+  }
+  output.keyframes = tracker.keyframe_trajectory();
+  output.tracker_counters = tracker.counters();
+  output.statistics.set_dropped_frames(source->dropped());
+  output.statistics.set_wall_seconds(wall.elapsed_ms() / 1000.0);
+  return output;
+}
+
+}  // namespace stillslam

@@ -1,0 +1,34 @@
+#pragma once
+// Follows every frame from the dataset through the tracker: frame source -> tracker -> records.
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <optional>
+
+#include "stillslam/io/rgbd_dataset.hpp"
+#include "stillslam/system/rgbd_tracker.hpp"
+#include "stillslam/system/run_statistics.hpp"
+
+namespace stillslam {
+
+struct RunOptions {
+  std::optional<std::size_t> max_frames;  // first N frames only
+  std::optional<double> playback_rate;    // feed at R x recorded time, dropping frames
+  std::size_t prefetch_frames = 4;        // sequential mode only
+};
+
+struct RunOutput {
+  Trajectory trajectory;  // one pose per frame the tracker returned a pose for
+  Trajectory keyframes;
+  RunStatistics statistics;
+  std::map<std::string, double> tracker_counters;
+};
+
+// Called after each frame with (frames handled, frames in the run).
+using ProgressCallback = std::function<void(std::size_t, std::size_t)>;
+
+RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
+                       RgbdTracker& tracker, const RunOptions& options,
+                       const ProgressCallback& progress = {});
+
+}  // namespace stillslam

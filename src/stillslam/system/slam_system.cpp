@@ -1,0 +1,154 @@
+#include "stillslam/system/slam_system.hpp"
+
+#include "stillslam/loop/loop_closer.hpp"
+#include "stillslam/mapping/local_mapper.hpp"
+#include "stillslam/system/mapping_runner.hpp"
+#include "stillslam/tracking/tracker.hpp"
+#include "stillslam/util/stopwatch.hpp"
+
+namespace stillslam {
+
+class SlamSystem::Impl {
+ public:
+  Impl(std::shared_ptr<const CameraRig> rig, std::shared_ptr<const Vocabulary> vocabulary,
+       SlamSettings settings)
+      : settings_(std::move(settings)),
+        vocabulary_(std::move(vocabulary)),
+        database_(vocabulary_->word_count()),
+        frame_builder_(rig, settings_.orb, settings_.tracking.depth),
+        mapper_(map_, database_, settings_.mapping),
+        loop_closer_(map_, database_, settings_.loop) {
+    // Loop closing follows local mapping on the same thread, so mapping is paused while a
+    // loop is corrected (ORB-SLAM2 stops local mapping for that).
+    KeyframeMappedCallback close_loops = [this](KeyFrame& keyframe, const MappingReport&) {
+      loop_closer_.process(keyframe);
+    };
+    if (settings_.deterministic) {
+      auto inline_mapping = std::make_unique<InlineMapping>(mapper_, close_loops);
+      inline_mapping_ = inline_mapping.get();
+      sink_ = std::move(inline_mapping);
+    } else {
+      auto threaded = std::make_unique<ThreadedMapping>(mapper_, close_loops);
+      threaded_mapping_ = threaded.get();
+      sink_ = std::move(threaded);
+    }
+    tracker_ = std::make_unique<Tracker>(map_, database_, *vocabulary_, *sink_, settings_.tracking);
+  }
+
+  TrackingResult track(const RgbdFrame& image) {
+    TrackingResult result;
+    Stopwatch clock;
+    Frame frame = frame_builder_.build(next_frame_id_++, image);
+    result.features = static_cast<int>(frame.size());
+    result.stage_times.push_back({"features", clock.elapsed_ms()});
+
+    clock.restart();
+    const TrackingOutcome outcome = tracker_->track(std::move(frame));
+    double tracking_ms = clock.elapsed_ms();
+    if (inline_mapping_ != nullptr) {
+      const double mapping_ms = inline_mapping_->take_elapsed_ms();
+      tracking_ms -= mapping_ms;
+      result.stage_times.push_back({"tracking", tracking_ms});
+      result.stage_times.push_back({"mapping", mapping_ms});
+    } else {
+      result.stage_times.push_back({"tracking", tracking_ms});
+    }
+    result.state = outcome.state;
+    result.is_keyframe = outcome.new_keyframe != nullptr;
+    if (outcome.pose_cw) {
+      result.pose = outcome.pose_cw->inverse();
+    }
+    return result;
+  }
+
+  void shutdown() {
+    if (threaded_mapping_ != nullptr) {
+      threaded_mapping_->finish();
+    }
+  }
+
+  Trajectory keyframe_trajectory() const {
+    const auto lock = map_.read_lock();
+    Trajectory trajectory;
+    for (const KeyFrame* keyframe : map_.keyframes()) {
+      trajectory.push_back({keyframe->timestamp(), keyframe->pose_inverse()});
+    }
+    return trajectory;
+  }
+
+  Trajectory refined_trajectory() const {
+    const auto lock = map_.read_lock();
+    Trajectory trajectory;
+    for (const FramePoseRecord& record : tracker_->frame_records()) {
+      if (record.lost || record.reference == nullptr) {
+        continue;
+      }
+      // A culled reference keyframe hands its frames to its parent (ORB-SLAM2's trajectory).
+      const KeyFrame* reference = record.reference;
+      SE3 camera_from_reference = record.pose_relative_to_reference;
+      while (reference->is_bad() && reference->parent() != nullptr) {
+        camera_from_reference = camera_from_reference * reference->pose_relative_to_parent();
+        reference = reference->parent();
+      }
+      const SE3 pose_cw = camera_from_reference * reference->pose();
+      trajectory.push_back({record.timestamp, pose_cw.inverse()});
+    }
+    return trajectory;
+  }
+
+  const Map& map() const { return map_; }
+  std::map<std::string, double> counters() const {
+    const auto lock = map_.read_lock();
+    return {{"keyframes", static_cast<double>(map_.keyframe_count())},
+            {"keyframes_created", static_cast<double>(map_.all_keyframes().size())},
+            {"landmarks", static_cast<double>(map_.points().size())},
+            {"loops_closed", static_cast<double>(loop_closer_.loops_closed())}};
+  }
+  int loops_closed() const { return loop_closer_.loops_closed(); }
+
+ private:
+  SlamSettings settings_;
+  std::shared_ptr<const Vocabulary> vocabulary_;
+  Map map_;
+  KeyframeDatabase database_;
+  FrameBuilder frame_builder_;
+  LocalMapper mapper_;
+  LoopCloser loop_closer_;
+  std::unique_ptr<KeyframeSink> sink_;
+  InlineMapping* inline_mapping_ = nullptr;
+  ThreadedMapping* threaded_mapping_ = nullptr;
+  std::unique_ptr<Tracker> tracker_;
+  std::uint64_t next_frame_id_ = 0;
+};
+
+SlamSystem::SlamSystem(std::shared_ptr<const CameraRig> rig,
+                       std::shared_ptr<const Vocabulary> vocabulary, SlamSettings settings)
+    : impl_(std::make_unique<Impl>(std::move(rig), std::move(vocabulary), std::move(settings))) {}
+
+SlamSystem::~SlamSystem() {
+  impl_->shutdown();
+}
+
+TrackingResult SlamSystem::track(const RgbdFrame& frame) {
+  return impl_->track(frame);
+}
+Trajectory SlamSystem::keyframe_trajectory() const {
+  return impl_->keyframe_trajectory();
+}
+std::optional<Trajectory> SlamSystem::refined_trajectory() const {
+  return impl_->refined_trajectory();
+}
+void SlamSystem::shutdown() {
+  impl_->shutdown();
+}
+std::map<std::string, double> SlamSystem::counters() const {
+  return impl_->counters();
+}
+const Map& SlamSystem::map() const {
+  return impl_->map();
+}
+int SlamSystem::loops_closed() const {
+  return impl_->loops_closed();
+}
+
+}  // namespace stillslam

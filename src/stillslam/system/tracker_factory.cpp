@@ -1,0 +1,54 @@
+#include "stillslam/system/tracker_factory.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "stillslam/loop/vocabulary.hpp"
+#include "stillslam/odometry/rgbd_odometry_tracker.hpp"
+#include "stillslam/system/slam_system.hpp"
+#include "stillslam/util/error.hpp"
+
+namespace stillslam {
+
+std::filesystem::path resolve_vocabulary_file(const Settings& settings,
+                                              const std::filesystem::path& shipped_default) {
+  if (!settings.run.vocabulary.empty()) {
+    return settings.run.vocabulary;
+  }
+  if (const char* env = std::getenv("STILLSLAM_VOCABULARY"); env != nullptr && *env != '\0') {
+    return env;
+  }
+  return shipped_default;
+}
+
+std::shared_ptr<const CameraRig> make_rgbd_rig(const Settings& settings) {
+  auto rig = std::make_shared<CameraRig>();
+  rig->sensor = SensorKind::rgbd;
+  rig->camera = settings.camera.camera;
+  rig->bf = settings.camera.bf;
+  // ORB-SLAM2: a point is close when its depth is below ThDepth baselines.
+  rig->close_depth = settings.camera.bf / settings.camera.camera.fx() * settings.depth.th_depth;
+  rig->depth_map_factor = settings.depth.depth_map_factor;
+  return rig;
+}
+
+std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool deterministic,
+                                          const std::filesystem::path& vocabulary_file) {
+  switch (settings.run.tracker) {
+    case TrackerKind::rgbd_odometry:
+      return std::make_unique<RgbdOdometryTracker>(settings.camera.camera, settings.rgbd_odometry);
+    case TrackerKind::slam: {
+      SlamSettings slam;
+      slam.orb = settings.orb;
+      slam.deterministic = deterministic;
+      slam.loop.enabled = settings.run.loop_closing;
+      // A keyframe at least once a second when mapping idles (ORB-SLAM2: max frames = fps).
+      slam.tracking.keyframes.max_frames = static_cast<int>(std::lround(settings.camera.fps));
+      auto vocabulary = std::make_shared<const Vocabulary>(Vocabulary::load(vocabulary_file));
+      return std::make_unique<SlamSystem>(make_rgbd_rig(settings), std::move(vocabulary), slam);
+    }
+  }
+  throw Error("unknown tracker");
+}
+
+}  // namespace stillslam

@@ -1,0 +1,8 @@
+target_sources(stillslam PRIVATE
+  frame_builder.cpp
+  pose_refinement.cpp
+  local_map_tracker.cpp
+  keyframe_policy.cpp
+  keyframe_inserter.cpp
+  relocalizer.cpp
+  tracker.cpp)

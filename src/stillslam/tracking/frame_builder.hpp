@@ -1,0 +1,44 @@
+#pragma once
+// First step of tracking: an RGB-D image pair becomes a Frame — ORB features (undistorted), the
+// depth measured at each keypoint and its virtual right coordinate (ORB-SLAM2's RGB-D model).
+#include <cstdint>
+#include <memory>
+
+#include "stillslam/features/orb_extractor.hpp"
+#include "stillslam/io/rgbd_dataset.hpp"
+#include "stillslam/map/frame.hpp"
+
+namespace stillslam {
+
+struct DepthSamplingSettings {
+  double min_depth = 0.1;  // metres; nearer readings are sensor artefacts
+  double max_depth = 0.0;  // metres; 0 = no limit beyond the sensor's own
+  // Depth sampled right at an object boundary is unreliable when depth and colour are not
+  // perfectly registered (7-Scenes) or simply noisy (every Kinect): a keypoint whose
+  // neighbourhood spans a depth jump larger than this fraction of its depth keeps its pixel but
+  // loses its depth (it is then used like a monocular keypoint). 0 disables the check.
+  double edge_relative_jump = 0.05;
+  int edge_window_radius = 2;  // pixels: the neighbourhood is (2r+1) x (2r+1)
+};
+
+class FrameBuilder {
+ public:
+  FrameBuilder(std::shared_ptr<const CameraRig> rig, const OrbExtractorSettings& orb,
+               DepthSamplingSettings depth = {});
+
+  // `mask` (optional CV_8UC1): 0 where no keypoint may be detected.
+  [[nodiscard]] Frame build(std::uint64_t id, const RgbdFrame& image,
+                            const cv::Mat& mask = {}) const;
+  [[nodiscard]] const CameraRig& rig() const { return *rig_; }
+  [[nodiscard]] const OrbExtractor& extractor() const { return extractor_; }
+
+  // Depth at a distorted keypoint position, or 0 when unusable (see DepthSamplingSettings).
+  [[nodiscard]] float sample_depth(const cv::Mat& depth, const cv::Point2f& pixel) const;
+
+ private:
+  std::shared_ptr<const CameraRig> rig_;
+  OrbExtractor extractor_;
+  DepthSamplingSettings depth_settings_;
+};
+
+}  // namespace stillslam

@@ -1,0 +1,287 @@
+#include "stillslam/tracking/tracker.hpp"
+
+#include <algorithm>
+
+#include "stillslam/tracking/keyframe_inserter.hpp"
+#include "stillslam/tracking/pose_refinement.hpp"
+
+namespace stillslam {
+namespace {
+
+OrbMatcherSettings with_ratio(OrbMatcherSettings settings, float ratio) {
+  settings.nn_ratio = ratio;
+  return settings;
+}
+
+int count_depth_keypoints(const Frame& frame) {
+  const auto& depth = frame.observations().depth;
+  return static_cast<int>(std::count_if(depth.begin(), depth.end(), [](float d) { return d > 0; }));
+}
+
+}  // namespace
+
+Tracker::Tracker(Map& map, KeyframeDatabase& database, const Vocabulary& vocabulary,
+                 KeyframeSink& mapper, TrackingSettings settings)
+    : map_(map),
+      database_(database),
+      vocabulary_(vocabulary),
+      mapper_(mapper),
+      settings_(std::move(settings)),
+      motion_matcher_(with_ratio(settings_.matcher, 0.9F)),
+      bow_matcher_(with_ratio(settings_.matcher, 0.7F)),
+      local_map_(settings_),
+      relocalizer_(settings_) {}
+
+void Tracker::compute_bow(Frame& frame) const {
+  auto& observations = frame.observations();
+  if (!observations.bow.empty() || frame.size() == 0) {
+    return;
+  }
+  BowTransform transform =
+      vocabulary_.transform(observations.features.descriptors, Vocabulary::kDefaultLevelsUp);
+  observations.bow = std::move(transform.bow);
+  observations.feature_vector = std::move(transform.features);
+}
+
+bool Tracker::initialise(Frame& frame, TrackingOutcome& outcome) {
+  if (count_depth_keypoints(frame) < settings_.min_initial_points) {
+    return false;
+  }
+  frame.set_pose(SE3());
+  compute_bow(frame);
+  KeyframeInsertion insertion;
+  {
+    const auto lock = map_.write_lock();
+    insertion = insert_initial_keyframe(map_, frame);
+  }
+  mapper_.insert(insertion.keyframe);
+  outcome.new_keyframe = insertion.keyframe;
+  reference_keyframe_ = insertion.keyframe;
+  last_keyframe_ = insertion.keyframe;
+  last_keyframe_frame_ = frame.id();
+  return true;
+}
+
+void Tracker::replace_fused_landmarks(Frame& frame) const {
+  for (auto& point : frame.landmarks) {
+    if (point != nullptr && point->replaced_by() != nullptr) {
+      MapPoint* replacement = point->replaced_by();
+      while (replacement->replaced_by() != nullptr) {
+        replacement = replacement->replaced_by();
+      }
+      point = replacement;
+    }
+  }
+}
+
+void Tracker::add_temporary_depth_points(Frame& last) {
+  // The last frame was no keyframe: its nearest unmatched depth keypoints become temporary
+  // landmarks so the motion-model search has enough to match (ORB-SLAM2's UpdateLastFrame).
+  std::vector<std::pair<float, std::size_t>> by_depth;
+  for (std::size_t i = 0; i < last.size(); ++i) {
+    if (last.observations().has_depth(i)) {
+      by_depth.emplace_back(last.observations().depth[i], i);
+    }
+  }
+  std::sort(by_depth.begin(), by_depth.end());
+  const SE3 pose_wc = last.pose()->inverse();
+  const auto& features = last.features();
+  int points = 0;
+  for (const auto& [depth, i] : by_depth) {
+    MapPoint* existing = last.landmarks[i];
+    if (existing == nullptr || existing->observation_count() < 1) {
+      const Eigen::Vector2d pixel(features.undistorted[i].x, features.undistorted[i].y);
+      auto point = std::make_unique<MapPoint>(
+          0, pose_wc * last.rig().camera.unproject(pixel, depth), nullptr, last.id());
+      point->set_descriptor(features.descriptors.row(static_cast<int>(i)));
+      last.landmarks[i] = point.get();
+      temporary_points_.push_back(std::move(point));
+    }
+    ++points;
+    if (depth > last.rig().close_depth && points > settings_.close_points_per_keyframe) {
+      break;
+    }
+  }
+}
+
+void Tracker::refresh_last_frame() {
+  Frame& last = *last_frame_;
+  // Its reference keyframe may have moved under bundle adjustment since.
+  const FramePoseRecord& record = records_.back();
+  if (record.reference != nullptr && !record.lost && !record.reference->is_bad()) {
+    last.set_pose(record.pose_relative_to_reference * record.reference->pose());
+  }
+  if (last_keyframe_frame_ != last.id() && last.rig().has_depth()) {
+    add_temporary_depth_points(last);
+  }
+}
+
+bool Tracker::track_with_motion_model(Frame& frame) {
+  refresh_last_frame();
+  frame.set_pose(*velocity_ * *last_frame_->pose());
+  frame.clear_landmarks();
+  int matches = motion_matcher_.match_last_frame(frame, *last_frame_, settings_.last_frame_radius);
+  if (matches < settings_.min_motion_matches) {
+    frame.clear_landmarks();
+    matches =
+        motion_matcher_.match_last_frame(frame, *last_frame_, 2.0F * settings_.last_frame_radius);
+  }
+  if (matches < settings_.min_motion_matches) {
+    return false;
+  }
+  refine_frame_pose(frame, settings_.pose);
+  return discard_outlier_matches(frame) >= settings_.min_pose_inliers;
+}
+
+bool Tracker::track_reference_keyframe(Frame& frame) {
+  if (reference_keyframe_ == nullptr || reference_keyframe_->is_bad()) {
+    return false;
+  }
+  compute_bow(frame);
+  frame.clear_landmarks();
+  if (bow_matcher_.match_by_bow(*reference_keyframe_, frame) < 15) {
+    return false;
+  }
+  frame.set_pose(*last_frame_->pose());
+  refine_frame_pose(frame, settings_.pose);
+  return discard_outlier_matches(frame) >= settings_.min_pose_inliers;
+}
+
+bool Tracker::relocalise(Frame& frame, TrackingOutcome& outcome) {
+  compute_bow(frame);
+  const RelocalisationResult result = relocalizer_.relocalise(frame, database_);
+  if (!result.success) {
+    return false;
+  }
+  outcome.relocalised = true;
+  last_relocalisation_frame_ = frame.id();
+  reference_keyframe_ = result.keyframe;
+  return true;
+}
+
+void Tracker::maybe_insert_keyframe(Frame& frame, TrackingOutcome& outcome) {
+  KeyframeContext context;
+  context.last_keyframe_frame = last_keyframe_frame_;
+  context.last_relocalisation_frame = last_relocalisation_frame_;
+  context.inliers = outcome.inliers;
+  {
+    const auto lock = map_.read_lock();
+    context.keyframes_in_map = map_.keyframe_count();
+    const int min_observations = context.keyframes_in_map <= 2 ? 2 : 3;
+    context.reference_tracked_landmarks =
+        reference_keyframe_ != nullptr ? reference_keyframe_->tracked_landmarks(min_observations)
+                                       : 0;
+  }
+  const KeyframeDecision decision =
+      decide_keyframe(frame, context, mapper_.status(), settings_.keyframes);
+  if (decision == KeyframeDecision::skip) {
+    return;
+  }
+  if (decision == KeyframeDecision::insert_after_interrupting_mapping) {
+    mapper_.interrupt_bundle_adjustment();
+  }
+  compute_bow(frame);
+  KeyframeInsertion insertion;
+  {
+    const auto lock = map_.write_lock();
+    insertion = insert_keyframe(map_, frame, settings_.close_points_per_keyframe);
+  }
+  mapper_.insert(insertion.keyframe);
+  outcome.new_keyframe = insertion.keyframe;
+  reference_keyframe_ = insertion.keyframe;
+  last_keyframe_ = insertion.keyframe;
+  last_keyframe_frame_ = frame.id();
+}
+
+TrackingOutcome Tracker::track(Frame frame) {
+  TrackingOutcome outcome;
+  bool ok = false;
+  const bool previous_tracked = state_ == TrackingState::ok;
+  if (state_ == TrackingState::not_initialised) {
+    ok = initialise(frame, outcome);
+    if (ok) {
+      state_ = TrackingState::ok;
+      outcome.inliers = static_cast<int>(frame.matched_landmarks());
+    }
+  } else {
+    const auto lock = map_.read_lock();
+    if (state_ == TrackingState::ok) {
+      replace_fused_landmarks(*last_frame_);
+      const bool just_relocalised = frame.id() < last_relocalisation_frame_ + 2;
+      if (velocity_ && !just_relocalised) {
+        ok = track_with_motion_model(frame);
+      }
+      if (!ok) {
+        ok = track_reference_keyframe(frame);
+      }
+    } else {
+      ok = relocalise(frame, outcome);
+    }
+    if (ok) {
+      frame.reference_keyframe = reference_keyframe_;
+      const bool just_relocalised = frame.id() < last_relocalisation_frame_ + 2;
+      const LocalMapResult local =
+          local_map_.track(frame, just_relocalised ? 5.0F : settings_.local_map_radius);
+      if (frame.reference_keyframe != nullptr) {
+        reference_keyframe_ = frame.reference_keyframe;
+      }
+      const auto recent = static_cast<std::uint64_t>(settings_.keyframes.max_frames);
+      const int required =
+          last_relocalisation_frame_ > 0 && frame.id() < last_relocalisation_frame_ + recent
+              ? 50
+              : settings_.min_local_map_inliers;
+      outcome.inliers = local.inliers;
+      ok = local.inliers >= required;
+    }
+  }
+
+  if (state_ != TrackingState::not_initialised || ok) {
+    state_ = ok ? TrackingState::ok : TrackingState::lost;
+  }
+  if (ok) {
+    // The motion model needs two consecutive tracked frames (not the frame before a loss).
+    if (previous_tracked && last_frame_ && last_frame_->pose()) {
+      velocity_ = *frame.pose() * last_frame_->pose()->inverse();
+    } else {
+      velocity_.reset();
+    }
+    // Matches to temporary points served this frame's pose only.
+    for (auto& point : frame.landmarks) {
+      if (point != nullptr && point->observation_count() < 1) {
+        point = nullptr;
+      }
+    }
+    temporary_points_.clear();
+    if (!outcome.new_keyframe) {
+      maybe_insert_keyframe(frame, outcome);
+    }
+    for (std::size_t i = 0; i < frame.size(); ++i) {
+      if (frame.outliers[i]) {
+        frame.landmarks[i] = nullptr;
+        frame.outliers[i] = false;
+      }
+    }
+    outcome.pose_cw = frame.pose();
+  } else {
+    velocity_.reset();
+    temporary_points_.clear();
+    frame.clear_landmarks();
+  }
+  outcome.state = state_;
+
+  FramePoseRecord record;
+  record.timestamp = frame.timestamp();
+  record.lost = !ok;
+  record.reference = reference_keyframe_;
+  if (ok && reference_keyframe_ != nullptr) {
+    const auto lock = map_.read_lock();
+    record.pose_relative_to_reference = *frame.pose() * reference_keyframe_->pose_inverse();
+  }
+  records_.push_back(record);
+  if (ok || !last_frame_) {
+    last_frame_ = std::move(frame);
+  }
+  return outcome;
+}
+
+}  // namespace stillslam

@@ -1,0 +1,96 @@
+#pragma once
+// The tracking stage: a thin orchestrator over the map initialiser, motion-model and
+// reference-keyframe trackers, the local-map tracker, the relocaliser and the keyframe policy,
+// with ORB-SLAM2's state machine (not initialised -> ok <-> lost).
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "stillslam/loop/keyframe_database.hpp"
+#include "stillslam/loop/vocabulary.hpp"
+#include "stillslam/map/map.hpp"
+#include "stillslam/matching/landmark_matcher.hpp"
+#include "stillslam/system/rgbd_tracker.hpp"
+#include "stillslam/tracking/keyframe_policy.hpp"
+#include "stillslam/tracking/local_map_tracker.hpp"
+#include "stillslam/tracking/relocalizer.hpp"
+#include "stillslam/tracking/tracking_settings.hpp"
+
+namespace stillslam {
+
+// Where tracking hands its keyframes: local mapping, inline or on its own thread.
+class KeyframeSink {
+ public:
+  KeyframeSink() = default;
+  KeyframeSink(const KeyframeSink&) = delete;
+  KeyframeSink& operator=(const KeyframeSink&) = delete;
+  virtual ~KeyframeSink() = default;
+
+  [[nodiscard]] virtual MapperStatus status() const = 0;
+  virtual void interrupt_bundle_adjustment() = 0;
+  virtual void insert(KeyFrame* keyframe) = 0;
+};
+
+struct TrackingOutcome {
+  TrackingState state = TrackingState::not_initialised;
+  std::optional<SE3> pose_cw;
+  KeyFrame* new_keyframe = nullptr;
+  bool relocalised = false;
+  int inliers = 0;
+};
+
+// What is needed to rebuild a frame's pose after the map has been optimised: its pose relative
+// to its reference keyframe (ORB-SLAM2's mlRelativeFramePoses).
+struct FramePoseRecord {
+  double timestamp = 0.0;
+  KeyFrame* reference = nullptr;
+  SE3 pose_relative_to_reference;  // T_camera_reference
+  bool lost = false;
+};
+
+class Tracker {
+ public:
+  Tracker(Map& map, KeyframeDatabase& database, const Vocabulary& vocabulary, KeyframeSink& mapper,
+          TrackingSettings settings);
+
+  TrackingOutcome track(Frame frame);
+
+  [[nodiscard]] TrackingState state() const { return state_; }
+  [[nodiscard]] const std::vector<FramePoseRecord>& frame_records() const { return records_; }
+
+ private:
+  bool initialise(Frame& frame, TrackingOutcome& outcome);
+  bool track_with_motion_model(Frame& frame);
+  bool track_reference_keyframe(Frame& frame);
+  bool relocalise(Frame& frame, TrackingOutcome& outcome);
+  void refresh_last_frame();
+  void add_temporary_depth_points(Frame& last);
+  void replace_fused_landmarks(Frame& frame) const;
+  void compute_bow(Frame& frame) const;
+  void maybe_insert_keyframe(Frame& frame, TrackingOutcome& outcome);
+
+  Map& map_;
+  KeyframeDatabase& database_;
+  const Vocabulary& vocabulary_;
+  KeyframeSink& mapper_;
+  TrackingSettings settings_;
+  LandmarkMatcher motion_matcher_;
+  LandmarkMatcher bow_matcher_;
+  LocalMapTracker local_map_;
+  Relocalizer relocalizer_;
+
+  TrackingState state_ = TrackingState::not_initialised;
+  std::optional<Frame> last_frame_;
+  std::optional<SE3> velocity_;  // T_current_last of the last successful step
+  KeyFrame* reference_keyframe_ = nullptr;
+  KeyFrame* last_keyframe_ = nullptr;
+  std::uint64_t last_keyframe_frame_ = 0;
+  std::uint64_t last_relocalisation_frame_ = 0;
+  // Depth points of the last frame that never became landmarks (ORB-SLAM2's "visual odometry"
+  // points): owned here, valid for one frame.
+  std::vector<std::unique_ptr<MapPoint>> temporary_points_;
+  std::vector<FramePoseRecord> records_;
+};
+
+}  // namespace stillslam

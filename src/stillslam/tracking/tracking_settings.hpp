@@ -1,0 +1,35 @@
+#pragma once
+// Parameters of tracking, with ORB-SLAM2's values as defaults.
+#include "stillslam/features/orb_matcher.hpp"
+#include "stillslam/optimize/pose_optimizer.hpp"
+#include "stillslam/tracking/frame_builder.hpp"
+
+namespace stillslam {
+
+struct KeyframePolicySettings {
+  int min_frames = 0;            // frames after a keyframe before another may be inserted
+  int max_frames = 30;           // = fps: a keyframe at least once a second when mapping idles
+  double tracked_ratio = 0.75;   // ORB-SLAM2 thRefRatio (RGB-D): insert when tracking < 75 %
+                                 // of the reference keyframe's landmarks ...
+  int min_tracked_close = 100;   // ... or when fewer than this many close points are tracked
+  int min_untracked_close = 70;  // ... while this many close points could be created
+  int min_inliers = 15;          // never insert with fewer inliers
+};
+
+struct TrackingSettings {
+  DepthSamplingSettings depth;
+  OrbMatcherSettings matcher;
+  PoseOptimizerSettings pose;
+  KeyframePolicySettings keyframes;
+  int min_initial_points = 500;    // depth keypoints needed to initialise the map (RGB-D)
+  float last_frame_radius = 7.0F;  // projection search radius from the last frame (RGB-D: 7)
+  float local_map_radius = 1.0F;   // ... from the local map (3 just after relocalisation)
+  int min_motion_matches = 20;     // below this the motion-model search is retried wider
+  int min_pose_inliers = 10;       // a pose with fewer inliers is a failure
+  int min_local_map_inliers = 30;  // ORB-SLAM2: 30 (50 right after a relocalisation)
+  int max_local_keyframes = 80;
+  int close_points_per_keyframe = 100;   // nearest depth points turned into landmarks per keyframe
+  int relocalisation_recent_frames = 0;  // frames after relocalisation needing 50 inliers (= fps)
+};
+
+}  // namespace stillslam

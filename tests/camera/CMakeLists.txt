@@ -1,0 +1,1 @@
+# tests of camera/ are added as they land

@@ -1,0 +1,105 @@
+// The SLAM system end to end through the CLI on synthetic sequences: accuracy on a static room,
+// recovery from a blackout by relocalisation, bit-for-bit determinism.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+
+#include "support/cli_run.hpp"
+#include "support/process.hpp"
+#include "support/shared_data.hpp"
+#include "support/temp_dir.hpp"
+
+namespace stillslam::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SlamSequences : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::make_unique<TempDir>();
+    for (const auto& [name, scenario, frames] : {std::tuple{"static", "static", 300}}) {
+      const auto result = run_command(cli() + " synth --quiet --scenario " + scenario +
+                                      " --frames " + std::to_string(frames) + " --seed 3 --out " +
+                                      quoted((*dir_ / name).string()));
+      ASSERT_EQ(result.exit_code, 0) << result.output;
+    }
+  }
+  static void TearDownTestSuite() { dir_.reset(); }
+
+  static fs::path path(const std::string& name) { return *dir_ / name; }
+
+  static nlohmann::json run(const fs::path& dataset, const std::string& name,
+                            const std::string& extra = "") {
+    const auto out = path(name);
+    const auto result =
+        run_command(cli() + " run --deterministic --dataset " + quoted(dataset.string()) +
+                    " --out " + quoted(out.string()) + " " + extra);
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    nlohmann::json both;
+    both["stats"] = read_json(out / "stats.json");
+    both["metrics"] = read_json(out / "metrics.json");
+    return both;
+  }
+
+  static inline std::unique_ptr<TempDir> dir_;
+};
+
+TEST_F(SlamSequences, StaticRoomIsTrackedToMillimetres) {
+  const auto result = run(path("static"), "static-run");
+  EXPECT_EQ(result["stats"]["summary"]["tracked"], 300);
+  EXPECT_EQ(result["stats"]["summary"]["lost"], 0);
+  EXPECT_GT(result["stats"]["summary"]["tracker"]["keyframes"].get<double>(), 5);
+  EXPECT_LE(result["metrics"]["ate"]["rmse"].get<double>(), 0.005);
+}
+
+TEST_F(SlamSequences, DeterministicModeReproducesBitForBit) {
+  run(path("static"), "det-a", "--max-frames 120");
+  run(path("static"), "det-b", "--max-frames 120");
+  EXPECT_EQ(read_text(path("det-a") / "trajectory.txt"),
+            read_text(path("det-b") / "trajectory.txt"));
+  EXPECT_EQ(read_text(path("det-a") / "keyframes.txt"), read_text(path("det-b") / "keyframes.txt"));
+}
+
+TEST_F(SlamSequences, RelocalisesAfterThirtyBlackFrames) {
+  // Frames 150-179 go black (the lens covered); depth stays, colour has no features.
+  const auto dataset = path("blackout");
+  fs::copy(path("static"), dataset, fs::copy_options::recursive);
+  std::vector<fs::path> colour;
+  for (const auto& entry : fs::directory_iterator(dataset / "rgb")) {
+    colour.push_back(entry.path());
+  }
+  std::sort(colour.begin(), colour.end());
+  const cv::Mat black = cv::Mat::zeros(480, 640, CV_8UC3);
+  for (std::size_t i = 150; i < 180; ++i) {
+    ASSERT_TRUE(cv::imwrite(colour.at(i).string(), black));
+  }
+  const auto result = run(dataset, "blackout-run");
+  const auto& frames = result["stats"]["frames"];
+  ASSERT_EQ(frames.size(), 300u);
+  for (std::size_t i = 150; i < 180; ++i) {
+    EXPECT_EQ(frames[i]["state"], "lost") << "frame " << i;
+  }
+  // Tracking is back within a few frames of the light returning, and stays.
+  int first_ok = -1;
+  for (std::size_t i = 180; i < 300; ++i) {
+    if (frames[i]["state"] == "ok") {
+      first_ok = static_cast<int>(i);
+      break;
+    }
+  }
+  ASSERT_GE(first_ok, 180);
+  EXPECT_LE(first_ok, 190);
+  for (std::size_t i = static_cast<std::size_t>(first_ok); i < 300; ++i) {
+    EXPECT_EQ(frames[i]["state"], "ok") << "frame " << i;
+  }
+  EXPECT_LE(result["metrics"]["ate"]["rmse"].get<double>(), 0.005);
+}
+
+}  // namespace
+}  // namespace stillslam::test

@@ -1,0 +1,1 @@
+stillslam_add_test(map_tests unit map_test.cpp)

@@ -1,0 +1,1 @@
+# tests of odometry/ are added as they land

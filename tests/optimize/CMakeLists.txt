@@ -1,0 +1,5 @@
+stillslam_add_test(optimize_tests unit
+  jacobian_test.cpp
+  pose_optimizer_test.cpp
+  bundle_adjuster_test.cpp
+  pose_graph_optimizer_test.cpp)

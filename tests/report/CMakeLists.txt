@@ -1,0 +1,1 @@
+# tests of report/ are added as they land

@@ -1,0 +1,12 @@
+stillslam_add_test(semantics_tests unit
+  class_policy_test.cpp
+  decoders_test.cpp
+  detect_command_test.cpp
+  detector_images_test.cpp
+  download_script_test.cpp
+  image_transform_test.cpp
+  model_registry_test.cpp
+  nms_test.cpp
+  sha256_test.cpp)
+# The manifest and the download script live at the repository root.
+target_compile_definitions(semantics_tests PRIVATE STILLSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,1 @@
+# tests of system/ are added as they land
