@@ -7,7 +7,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 out="${1:-$root/out/demo}"
 mkdir -p "$out"
-"$root/build/stillslam" synth --out "$out/sequence" --scenario static
+"$root/build/stillslam" synth --out "$out/sequence" --scenario static --frames 450
 "$root/build/stillslam" run --dataset "$out/sequence" --out "$out/run" --deterministic
 "$root/build/stillslam" report "$out/run"
 echo "demo: trajectory, stats, metrics and report.html are in $out/run"

@@ -74,7 +74,7 @@ int fuse_loop_landmarks(KeyFrame& keyframe, const VerifiedLoop& loop,
 // ORB-SLAM2's essential graph: spanning tree, loop edges, strong covisibility, and the new links
 // the loop created. Edges measure relative poses before the correction, except the new links.
 PoseGraphProblem essential_graph(const std::vector<KeyFrame*>& keyframes,
-                                 const std::map<KeyFrame*, std::set<KeyFrame*>>& new_links,
+                                 const std::map<KeyFrame*, KeyframeSet, ById<KeyFrame>>& new_links,
                                  const PoseMap& original, const KeyFrame& fixed,
                                  const LoopSettings& settings,
                                  std::unordered_map<const KeyFrame*, std::size_t>& node_of) {
@@ -166,7 +166,7 @@ LoopCorrectionReport correct_loop(Map& map, KeyFrame& keyframe, const VerifiedLo
   std::vector<KeyFrame*> window = keyframe.covisibles();
   window.push_back(&keyframe);
 
-  std::map<KeyFrame*, std::set<KeyFrame*>> neighbours_before;
+  std::map<KeyFrame*, KeyframeSet, ById<KeyFrame>> neighbours_before;
   for (KeyFrame* member : window) {
     const auto covisibles = member->covisibles();
     neighbours_before[member] = {covisibles.begin(), covisibles.end()};
@@ -178,8 +178,8 @@ LoopCorrectionReport correct_loop(Map& map, KeyFrame& keyframe, const VerifiedLo
   report.fused = fuse_loop_landmarks(keyframe, loop, window, settings);
 
   // The links across the loop: neighbours each window member gained by the fusion.
-  std::map<KeyFrame*, std::set<KeyFrame*>> new_links;
-  const std::set<KeyFrame*> window_set(window.begin(), window.end());
+  std::map<KeyFrame*, KeyframeSet, ById<KeyFrame>> new_links;
+  const KeyframeSet window_set(window.begin(), window.end());
   for (KeyFrame* member : window) {
     member->update_connections();
     for (KeyFrame* neighbour : member->covisibles()) {

@@ -42,8 +42,8 @@ int KeyFrame::tracked_landmarks(int min_observations) const {
   return count;
 }
 
-std::set<MapPoint*> KeyFrame::landmark_set() const {
-  std::set<MapPoint*> set;
+std::set<MapPoint*, ById<MapPoint>> KeyFrame::landmark_set() const {
+  std::set<MapPoint*, ById<MapPoint>> set;
   for (MapPoint* point : landmarks_) {
     if (point != nullptr && !point->is_bad()) {
       set.insert(point);
@@ -53,7 +53,7 @@ std::set<MapPoint*> KeyFrame::landmark_set() const {
 }
 
 void KeyFrame::update_connections() {
-  std::map<KeyFrame*, int> counts;
+  KeyframeWeights counts;
   for (const MapPoint* point : landmarks_) {
     if (point == nullptr || point->is_bad()) {
       continue;
@@ -69,7 +69,7 @@ void KeyFrame::update_connections() {
   }
   KeyFrame* best = nullptr;
   int best_weight = 0;
-  std::map<KeyFrame*, int> kept;
+  KeyframeWeights kept;
   for (const auto& [other, weight] : counts) {
     // Ties broken by the lower id so the graph does not depend on pointer order.
     if (weight > best_weight ||
@@ -171,11 +171,11 @@ void KeyFrame::set_bad() {
 
   // Re-parent each child to the candidate (our parent or an already re-parented child) it is
   // most covisible with, repeatedly, as ORB-SLAM's SetBadFlag does.
-  std::set<KeyFrame*> parent_candidates;
+  KeyframeSet parent_candidates;
   if (parent_ != nullptr) {
     parent_candidates.insert(parent_);
   }
-  std::set<KeyFrame*> orphans = children_;
+  KeyframeSet orphans = children_;
   while (!orphans.empty()) {
     KeyFrame* best_child = nullptr;
     KeyFrame* best_parent = nullptr;

@@ -9,9 +9,15 @@
 #include <set>
 #include <vector>
 
+#include "stillslam/map/by_id.hpp"
 #include "stillslam/map/frame.hpp"
 
 namespace stillslam {
+
+class KeyFrame;
+// Graph containers ordered by id, never by address: results must not depend on the allocator.
+using KeyframeSet = std::set<KeyFrame*, ById<KeyFrame>>;
+using KeyframeWeights = std::map<KeyFrame*, int, ById<KeyFrame>>;
 
 class KeyFrame {
  public:
@@ -39,7 +45,7 @@ class KeyFrame {
   void erase_landmark(const MapPoint* point);
   // Landmarks that are not bad and have at least `min_observations` keyframes.
   [[nodiscard]] int tracked_landmarks(int min_observations) const;
-  [[nodiscard]] std::set<MapPoint*> landmark_set() const;
+  [[nodiscard]] std::set<MapPoint*, ById<MapPoint>> landmark_set() const;
 
   // --- covisibility graph ------------------------------------------------------------------
   // Recomputes this keyframe's edges from its landmarks' observations (weight = shared
@@ -52,14 +58,14 @@ class KeyFrame {
   [[nodiscard]] std::vector<KeyFrame*> best_covisibles(std::size_t n) const;
   [[nodiscard]] std::vector<KeyFrame*> covisibles_with_weight_at_least(int weight) const;
   [[nodiscard]] int weight(const KeyFrame* other) const;
-  [[nodiscard]] const std::map<KeyFrame*, int>& connections() const { return connections_; }
+  [[nodiscard]] const KeyframeWeights& connections() const { return connections_; }
 
   // --- spanning tree and loop edges ----------------------------------------------------------
   [[nodiscard]] KeyFrame* parent() const { return parent_; }
-  [[nodiscard]] const std::set<KeyFrame*>& children() const { return children_; }
+  [[nodiscard]] const KeyframeSet& children() const { return children_; }
   void change_parent(KeyFrame* parent);
   void add_loop_edge(KeyFrame* other) { loop_edges_.insert(other); }
-  [[nodiscard]] const std::set<KeyFrame*>& loop_edges() const { return loop_edges_; }
+  [[nodiscard]] const KeyframeSet& loop_edges() const { return loop_edges_; }
 
   // --- life cycle ----------------------------------------------------------------------------
   [[nodiscard]] bool is_bad() const { return bad_; }
@@ -90,13 +96,13 @@ class KeyFrame {
   SE3 pose_wc_;
   std::vector<MapPoint*> landmarks_;
 
-  std::map<KeyFrame*, int> connections_;
+  KeyframeWeights connections_;
   std::vector<KeyFrame*> ordered_covisibles_;
   std::vector<int> ordered_weights_;
   bool attached_to_tree_ = false;
   KeyFrame* parent_ = nullptr;
-  std::set<KeyFrame*> children_;
-  std::set<KeyFrame*> loop_edges_;
+  KeyframeSet children_;
+  KeyframeSet loop_edges_;
   SE3 pose_relative_to_parent_;
   bool bad_ = false;
 };

@@ -12,10 +12,15 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "stillslam/map/by_id.hpp"
+
 namespace stillslam {
 
 class KeyFrame;
 class ScalePyramid;
+
+// Ordered by keyframe id, so every walk over a landmark's observations is reproducible.
+using KeyframeObservations = std::map<KeyFrame*, std::size_t, ById<KeyFrame>>;
 
 class MapPoint {
  public:
@@ -27,9 +32,7 @@ class MapPoint {
   void set_position(const Eigen::Vector3d& position_world) { position_ = position_world; }
 
   // --- observations ------------------------------------------------------------------------
-  [[nodiscard]] const std::map<KeyFrame*, std::size_t>& observations() const {
-    return observations_;
-  }
+  [[nodiscard]] const KeyframeObservations& observations() const { return observations_; }
   // Counts a keyframe once for a monocular keypoint and twice for one with depth (ORB-SLAM).
   [[nodiscard]] int observation_count() const { return observation_count_; }
   void add_observation(KeyFrame* keyframe, std::size_t keypoint);
@@ -82,7 +85,7 @@ class MapPoint {
   KeyFrame* reference_;
   std::uint64_t first_keyframe_id_;
   std::uint64_t created_in_frame_;
-  std::map<KeyFrame*, std::size_t> observations_;
+  KeyframeObservations observations_;
   int observation_count_ = 0;
   cv::Mat descriptor_;
   Eigen::Vector3d normal_ = Eigen::Vector3d::Zero();
