@@ -11,6 +11,7 @@ namespace stillslam {
 namespace {
 
 using PoseMap = std::map<KeyFrame*, SE3, ById<KeyFrame>>;
+using NeighbourSets = std::map<KeyFrame*, KeyframeSet, ById<KeyFrame>>;
 
 // Moves the window around the keyframe to the loop's side, carrying its landmarks along.
 void correct_window(KeyFrame& keyframe, const SE3& corrected_pose_cw,
@@ -74,9 +75,8 @@ int fuse_loop_landmarks(KeyFrame& keyframe, const VerifiedLoop& loop,
 // ORB-SLAM2's essential graph: spanning tree, loop edges, strong covisibility, and the new links
 // the loop created. Edges measure relative poses before the correction, except the new links.
 PoseGraphProblem essential_graph(const std::vector<KeyFrame*>& keyframes,
-                                 const std::map<KeyFrame*, KeyframeSet, ById<KeyFrame>>& new_links,
-                                 const PoseMap& original, const KeyFrame& fixed,
-                                 const LoopSettings& settings,
+                                 const NeighbourSets& new_links, const PoseMap& original,
+                                 const KeyFrame& fixed, const LoopSettings& settings,
                                  std::unordered_map<const KeyFrame*, std::size_t>& node_of) {
   PoseGraphProblem problem;
   std::vector<SE3> before(keyframes.size());
@@ -166,7 +166,7 @@ LoopCorrectionReport correct_loop(Map& map, KeyFrame& keyframe, const VerifiedLo
   std::vector<KeyFrame*> window = keyframe.covisibles();
   window.push_back(&keyframe);
 
-  std::map<KeyFrame*, KeyframeSet, ById<KeyFrame>> neighbours_before;
+  NeighbourSets neighbours_before;
   for (KeyFrame* member : window) {
     const auto covisibles = member->covisibles();
     neighbours_before[member] = {covisibles.begin(), covisibles.end()};
@@ -178,7 +178,7 @@ LoopCorrectionReport correct_loop(Map& map, KeyFrame& keyframe, const VerifiedLo
   report.fused = fuse_loop_landmarks(keyframe, loop, window, settings);
 
   // The links across the loop: neighbours each window member gained by the fusion.
-  std::map<KeyFrame*, KeyframeSet, ById<KeyFrame>> new_links;
+  NeighbourSets new_links;
   const KeyframeSet window_set(window.begin(), window.end());
   for (KeyFrame* member : window) {
     member->update_connections();
