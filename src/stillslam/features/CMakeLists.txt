@@ -1,6 +1,7 @@
 target_sources(stillslam PRIVATE
   adaptive_threshold.cpp
   feature_grid.cpp
+  feature_subset.cpp
   orb_descriptor.cpp
   orb_extractor.cpp
   orb_matcher.cpp

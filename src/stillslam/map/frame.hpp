@@ -16,6 +16,12 @@ namespace stillslam {
 class MapPoint;
 class KeyFrame;
 
+struct FrameSemantics {
+  bool dynamic_frame = false;
+  cv::Mat dynamic_mask;  // CV_8U, 255 = a moving object; shared, never written after the frame
+  int rejected_keypoints = 0;
+};
+
 // Per-keypoint measurements shared by frames and keyframes.
 struct FeatureObservations {
   OrbFeatures features;
@@ -54,6 +60,11 @@ class Frame {
 
   // Reference keyframe: the one sharing most landmarks with this frame.
   KeyFrame* reference_keyframe = nullptr;
+
+  // What dynamic-feature rejection found (the lightweight paper's eq. 3 flag, and the image of
+  // moving objects' masks, empty for a frame that is not dynamic); the keypoints on moving
+  // objects are already gone from the observations.
+  FrameSemantics semantics;
 
   [[nodiscard]] std::size_t matched_landmarks() const;
   void clear_landmarks();

@@ -14,6 +14,7 @@ constexpr int kMinCovisibilityWeight = 15;
 KeyFrame::KeyFrame(std::uint64_t id, const Frame& frame)
     : id_(id),
       frame_id_(frame.id()),
+      semantics_(frame.semantics),
       timestamp_(frame.timestamp()),
       rig_(frame.rig_ptr()),
       observations_(frame.observations()),

@@ -31,6 +31,8 @@ class KeyFrame {
   [[nodiscard]] FeatureObservations& observations() { return observations_; }
   [[nodiscard]] const OrbFeatures& features() const { return observations_.features; }
   [[nodiscard]] std::size_t size() const { return observations_.size(); }
+  // Its frame's dynamic-object masks: a dynamic keyframe keeps them (lightweight paper eq. 3).
+  [[nodiscard]] const FrameSemantics& semantics() const { return semantics_; }
 
   [[nodiscard]] const SE3& pose() const { return pose_cw_; }  // T_camera_world
   [[nodiscard]] const SE3& pose_inverse() const { return pose_wc_; }
@@ -89,6 +91,7 @@ class KeyFrame {
 
   std::uint64_t id_;
   std::uint64_t frame_id_;
+  FrameSemantics semantics_;
   double timestamp_;
   std::shared_ptr<const CameraRig> rig_;
   FeatureObservations observations_;

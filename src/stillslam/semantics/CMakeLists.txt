@@ -5,6 +5,7 @@ target_sources(stillslam PRIVATE
   detection.cpp
   detection_drawing.cpp
   image_transform.cpp
+  instance_masks.cpp
   model_registry.cpp
   nms.cpp
   object_detector.cpp

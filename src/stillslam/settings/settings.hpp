@@ -11,7 +11,11 @@
 #include <vector>
 
 #include "stillslam/camera/pinhole_camera.hpp"
+#include "stillslam/dynamics/dynamics_settings.hpp"
 #include "stillslam/features/orb_settings.hpp"
+#include "stillslam/semantics/class_policy.hpp"
+#include "stillslam/semantics/instance_masks.hpp"
+#include "stillslam/semantics/object_detector.hpp"
 
 namespace stillslam {
 
@@ -58,6 +62,11 @@ struct Settings {
   OrbExtractorSettings orb;
   RgbdOdometrySettings rgbd_odometry;
   RunSettings run;
+  // Semantics.*: the object detector, the class policy and the instance masks.
+  DetectorSettings detector;
+  ClassPolicy class_policy = ClassPolicy::ypl();
+  InstanceMaskSettings masks;
+  DynamicsSettings dynamics;  // Dynamics.*
 
   std::filesystem::path source_file;  // empty when built from defaults
   // Primary names (see describe()) of the keys that the file or an override set; every other

@@ -1,5 +1,7 @@
 #include "stillslam/settings/settings_registry.hpp"
 
+#include "stillslam/settings/setting_key_builders.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -11,38 +13,7 @@
 namespace stillslam {
 namespace {
 
-// A constraint on one value, with the words the error message uses for it.
-template <typename T>
-struct Rule {
-  bool (*accepts)(T);
-  std::string_view requirement;
-};
-
-constexpr Rule<double> kAnyReal{[](double) { return true; }, ""};
-constexpr Rule<double> kPositive{[](double x) { return x > 0.0; }, "must be > 0"};
-constexpr Rule<double> kGreaterThanOne{[](double x) { return x > 1.0; }, "must be > 1"};
-constexpr Rule<std::int64_t> kAtLeastOne{[](std::int64_t x) { return x >= 1; }, "must be >= 1"};
-constexpr Rule<std::int64_t> kNonNegative{[](std::int64_t x) { return x >= 0; }, "must be >= 0"};
-constexpr Rule<std::int64_t> kPercent{[](std::int64_t x) { return x >= 1 && x <= 100; },
-                                      "must be in 1..100"};
-
-template <typename T>
-void check(const Rule<T>& rule, T value) {
-  if (!rule.accepts(value)) {
-    throw SettingValueProblem(fmt::format("{}, got {}", rule.requirement, value));
-  }
-}
-
-int to_int(std::int64_t value) {
-  if (value > std::numeric_limits<int>::max() || value < std::numeric_limits<int>::min()) {
-    throw SettingValueProblem(fmt::format("{} is out of range", value));
-  }
-  return static_cast<int>(value);
-}
-
-std::string print_real(double value) {
-  return fmt::format("{}", value);
-}
+using namespace setting_keys;  // NOLINT(google-build-using-namespace): the table's vocabulary
 
 // PinholeCamera is immutable; keys edit a copy of its parameters and rebuild it.
 struct CameraParameters {
@@ -105,36 +76,6 @@ SettingKey camera_size(std::string name, std::string help, CameraMember member) 
           [member](const Settings& s) {
             return std::to_string(static_cast<int>(CameraParameters::of(s.camera.camera).*member));
           }};
-}
-
-// `field` is a generic lambda returning a reference into Settings (const or not).
-template <typename Field>
-SettingKey real_key(std::string name, std::vector<std::string> aliases, std::string help,
-                    Rule<double> rule, Field field) {
-  return {std::move(name),
-          std::move(aliases),
-          std::move(help),
-          false,
-          [field, rule](Settings& s, const SettingValue& v) {
-            const double value = v.as_real();
-            check(rule, value);
-            field(s) = value;
-          },
-          [field](const Settings& s) { return print_real(field(s)); }};
-}
-
-template <typename Field>
-SettingKey int_key(std::string name, std::string help, Rule<std::int64_t> rule, Field field) {
-  return {std::move(name),
-          {},
-          std::move(help),
-          false,
-          [field, rule](Settings& s, const SettingValue& v) {
-            const std::int64_t value = v.as_integer();
-            check(rule, value);
-            field(s) = to_int(value);
-          },
-          [field](const Settings& s) { return std::to_string(field(s)); }};
 }
 
 SettingKey camera_type_key() {
@@ -329,6 +270,9 @@ std::vector<SettingKey> make_keys() {
       "RgbdOdometry.maxPointsPartPercent",
       "percent of the image's pixels used as odometry points, 1..100", kPercent,
       [](auto& s) -> auto& { return s.rgbd_odometry.max_points_part_percent; }));
+  for (SettingKey& key : semantic_setting_keys()) {
+    keys.push_back(std::move(key));
+  }
   return keys;
 }
 

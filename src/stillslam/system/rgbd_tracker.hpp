@@ -32,12 +32,22 @@ struct StageTime {
   double ms = 0.0;
 };
 
+// What dynamic-feature rejection did with a frame's keypoints (distorted pixels), so a run on a
+// sequence with ground-truth masks can score it.
+struct KeypointRejection {
+  std::vector<cv::Point2f> rejected;
+  std::vector<cv::Point2f> kept;
+  int regions = 0;  // detected objects the class policy lists
+  bool dynamic_frame = false;
+};
+
 struct TrackingResult {
   TrackingState state = TrackingState::not_initialised;
   std::optional<SE3> pose;  // T_world_camera, when the tracker has one for this frame
   bool is_keyframe = false;
   int features = 0;  // features (or valid pixels) the tracker used
   std::vector<StageTime> stage_times;
+  std::optional<KeypointRejection> rejection;  // when the tracker rejects dynamic keypoints
 };
 
 class RgbdTracker {

@@ -59,6 +59,26 @@ std::map<std::string, TimingSummary> RunStatistics::stage_summaries() const {
   return summaries;
 }
 
+namespace {
+
+nlohmann::json to_json(const KeypointConfusion& confusion) {
+  nlohmann::json json = {{"true_positive", confusion.true_positive},
+                         {"false_positive", confusion.false_positive},
+                         {"false_negative", confusion.false_negative},
+                         {"true_negative", confusion.true_negative},
+                         {"precision", nullptr},
+                         {"recall", nullptr}};
+  if (const auto precision = confusion.precision()) {
+    json["precision"] = *precision;
+  }
+  if (const auto recall = confusion.recall()) {
+    json["recall"] = *recall;
+  }
+  return json;
+}
+
+}  // namespace
+
 nlohmann::json RunStatistics::frames_json() const {
   auto frames = nlohmann::json::array();
   for (const auto& frame : frames_) {
@@ -66,14 +86,51 @@ nlohmann::json RunStatistics::frames_json() const {
     for (const auto& stage : frame.stage_times) {
       timings[stage.stage] = stage.ms;
     }
-    frames.push_back({{"index", frame.index},
-                      {"timestamp", frame.timestamp},
-                      {"state", to_string(frame.state)},
-                      {"keyframe", frame.is_keyframe},
-                      {"features", frame.features},
-                      {"timings_ms", timings}});
+    nlohmann::json entry = {{"index", frame.index},
+                            {"timestamp", frame.timestamp},
+                            {"state", to_string(frame.state)},
+                            {"keyframe", frame.is_keyframe},
+                            {"features", frame.features},
+                            {"timings_ms", timings}};
+    if (frame.rejected_keypoints) {
+      entry["dynamics"] = {{"rejected_keypoints", *frame.rejected_keypoints},
+                           {"regions", frame.regions},
+                           {"dynamic_frame", frame.dynamic_frame}};
+      if (frame.confusion) {
+        entry["dynamics"]["confusion"] = to_json(*frame.confusion);
+      }
+    }
+    frames.push_back(std::move(entry));
   }
   return frames;
+}
+
+nlohmann::json RunStatistics::dynamics_json() const {
+  KeypointConfusion total;
+  bool scored = false;
+  long rejected = 0;
+  long dynamic_frames = 0;
+  bool any = false;
+  for (const auto& frame : frames_) {
+    if (!frame.rejected_keypoints) {
+      continue;
+    }
+    any = true;
+    rejected += *frame.rejected_keypoints;
+    dynamic_frames += frame.dynamic_frame ? 1 : 0;
+    if (frame.confusion) {
+      total += *frame.confusion;
+      scored = true;
+    }
+  }
+  if (!any) {
+    return nullptr;
+  }
+  nlohmann::json summary = {{"rejected_keypoints", rejected}, {"dynamic_frames", dynamic_frames}};
+  if (scored) {
+    summary["ground_truth"] = to_json(total);
+  }
+  return summary;
 }
 
 nlohmann::json RunStatistics::summary_json() const {
@@ -90,7 +147,8 @@ nlohmann::json RunStatistics::summary_json() const {
           {"dropped", dropped_frames_},
           {"wall_s", wall_seconds_},
           {"fps", fps},
-          {"stage_ms", stages}};
+          {"stage_ms", stages},
+          {"dynamics", dynamics_json()}};
 }
 
 }  // namespace stillslam

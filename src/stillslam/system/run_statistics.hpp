@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stillslam/io/ground_truth_masks.hpp"
 #include "stillslam/system/rgbd_tracker.hpp"
 
 namespace stillslam {
@@ -18,6 +19,12 @@ struct FrameRecord {
   bool is_keyframe = false;
   int features = 0;
   std::vector<StageTime> stage_times;  // includes "load" and "track_total"
+  // Dynamic-feature rejection, when the tracker does it: keypoints rejected, objects seen, and
+  // against ground-truth masks when the sequence has them.
+  std::optional<int> rejected_keypoints;
+  int regions = 0;
+  bool dynamic_frame = false;
+  std::optional<KeypointConfusion> confusion;
 };
 
 struct TimingSummary {
@@ -45,6 +52,8 @@ class RunStatistics {
 
   [[nodiscard]] nlohmann::json frames_json() const;
   [[nodiscard]] nlohmann::json summary_json() const;
+  // Totals of dynamic-feature rejection (null when the tracker does none).
+  [[nodiscard]] nlohmann::json dynamics_json() const;
 
  private:
   std::vector<FrameRecord> frames_;

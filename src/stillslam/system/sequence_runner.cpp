@@ -42,6 +42,17 @@ RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& 
       record.stage_times.push_back(std::move(stage_time));
     }
     record.stage_times.push_back({"track_total", track_ms});
+    if (result.rejection) {
+      record.rejected_keypoints = static_cast<int>(result.rejection->rejected.size());
+      record.regions = result.rejection->regions;
+      record.dynamic_frame = result.rejection->dynamic_frame;
+      if (options.ground_truth_masks) {
+        if (const cv::Mat mask = options.ground_truth_masks->load(frame->timestamp); !mask.empty()) {
+          record.confusion =
+              score_keypoints(mask, result.rejection->rejected, result.rejection->kept);
+        }
+      }
+    }
     output.statistics.add(std::move(record));
     if (result.pose) {
       output.trajectory.push_back({frame->timestamp, *result.pose});

@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 
+#include "stillslam/io/ground_truth_masks.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/system/rgbd_tracker.hpp"
 #include "stillslam/system/run_statistics.hpp"
@@ -15,6 +16,8 @@ struct RunOptions {
   std::optional<std::size_t> max_frames;  // first N frames only
   std::optional<double> playback_rate;    // feed at R x recorded time, dropping frames
   std::size_t prefetch_frames = 4;        // sequential mode only
+  // Scores the tracker's dynamic-keypoint rejection per frame when given.
+  std::optional<GroundTruthMasks> ground_truth_masks;
 };
 
 struct RunOutput {

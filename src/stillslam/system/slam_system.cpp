@@ -11,11 +11,12 @@ namespace stillslam {
 class SlamSystem::Impl {
  public:
   Impl(std::shared_ptr<const CameraRig> rig, std::shared_ptr<const Vocabulary> vocabulary,
-       SlamSettings settings)
+       SlamSettings settings, std::unique_ptr<ObjectDetector> detector)
       : settings_(std::move(settings)),
         vocabulary_(std::move(vocabulary)),
         database_(vocabulary_->word_count()),
         frame_builder_(rig, settings_.orb, settings_.tracking.depth),
+        rejection_(settings_.rejection, rig->camera, std::move(detector)),
         mapper_(map_, database_, settings_.mapping),
         loop_closer_(map_, database_, settings_.loop) {
     // Loop closing follows local mapping on the same thread, so mapping is paused while a
@@ -38,9 +39,29 @@ class SlamSystem::Impl {
   TrackingResult track(const RgbdFrame& image) {
     TrackingResult result;
     Stopwatch clock;
-    Frame frame = frame_builder_.build(next_frame_id_++, image);
-    result.features = static_cast<int>(frame.size());
+    OrbFeatures features = frame_builder_.extract(image);
     result.stage_times.push_back({"features", clock.elapsed_ms()});
+
+    RejectionOutcome rejection =
+        rejection_.process(image, std::move(features), [&](const cv::Mat& allowed) {
+          return frame_builder_.extract(image, allowed);
+        });
+    Frame frame = frame_builder_.build(next_frame_id_++, image, std::move(rejection.kept));
+    result.features = static_cast<int>(frame.size());
+    if (settings_.rejection.dynamics.strategy != DynamicStrategy::none) {
+      result.stage_times.push_back({"detection", rejection.detection_ms});
+      result.stage_times.push_back({"dynamics", rejection.dynamics_ms});
+      KeypointRejection report;
+      report.rejected = std::move(rejection.dynamic_pixels);
+      report.kept.reserve(frame.size());
+      for (const cv::KeyPoint& keypoint : frame.features().keypoints) {
+        report.kept.push_back(keypoint.pt);
+      }
+      report.regions = static_cast<int>(rejection.regions.size());
+      report.dynamic_frame = rejection.semantics.dynamic_frame;
+      result.rejection = std::move(report);
+    }
+    frame.semantics = std::move(rejection.semantics);
 
     clock.restart();
     const TrackingOutcome outcome = tracker_->track(std::move(frame));
@@ -112,6 +133,7 @@ class SlamSystem::Impl {
   Map map_;
   KeyframeDatabase database_;
   FrameBuilder frame_builder_;
+  DynamicRejection rejection_;
   LocalMapper mapper_;
   LoopCloser loop_closer_;
   std::unique_ptr<KeyframeSink> sink_;
@@ -122,8 +144,10 @@ class SlamSystem::Impl {
 };
 
 SlamSystem::SlamSystem(std::shared_ptr<const CameraRig> rig,
-                       std::shared_ptr<const Vocabulary> vocabulary, SlamSettings settings)
-    : impl_(std::make_unique<Impl>(std::move(rig), std::move(vocabulary), std::move(settings))) {}
+                       std::shared_ptr<const Vocabulary> vocabulary, SlamSettings settings,
+                       std::unique_ptr<ObjectDetector> detector)
+    : impl_(std::make_unique<Impl>(std::move(rig), std::move(vocabulary), std::move(settings),
+                                   std::move(detector))) {}
 
 SlamSystem::~SlamSystem() {
   impl_->shutdown();

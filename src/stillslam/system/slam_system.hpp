@@ -4,6 +4,7 @@
 // deterministic mode runs it inline, in step with tracking, so a run reproduces bit for bit.
 #include <memory>
 
+#include "stillslam/dynamics/dynamic_rejection.hpp"
 #include "stillslam/loop/keyframe_database.hpp"
 #include "stillslam/loop/loop_settings.hpp"
 #include "stillslam/loop/vocabulary.hpp"
@@ -20,13 +21,15 @@ struct SlamSettings {
   TrackingSettings tracking;
   MappingSettings mapping;
   LoopSettings loop;
+  DynamicRejectionSettings rejection;
   bool deterministic = false;
 };
 
 class SlamSystem final : public RgbdTracker {
  public:
+  // `detector` may be null only when settings.rejection's strategy is none.
   SlamSystem(std::shared_ptr<const CameraRig> rig, std::shared_ptr<const Vocabulary> vocabulary,
-             SlamSettings settings);
+             SlamSettings settings, std::unique_ptr<ObjectDetector> detector = nullptr);
   ~SlamSystem() override;
 
   [[nodiscard]] std::string name() const override { return "slam"; }

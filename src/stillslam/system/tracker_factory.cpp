@@ -42,10 +42,16 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       slam.orb = settings.orb;
       slam.deterministic = deterministic;
       slam.loop.enabled = settings.run.loop_closing;
+      slam.rejection.detector = settings.detector;
+      slam.rejection.policy = settings.class_policy;
+      slam.rejection.masks = settings.masks;
+      slam.rejection.dynamics = settings.dynamics;
       // A keyframe at least once a second when mapping idles (ORB-SLAM2: max frames = fps).
       slam.tracking.keyframes.max_frames = static_cast<int>(std::lround(settings.camera.fps));
       auto vocabulary = std::make_shared<const Vocabulary>(Vocabulary::load(vocabulary_file));
-      return std::make_unique<SlamSystem>(make_rgbd_rig(settings), std::move(vocabulary), slam);
+      auto detector = make_detector_for(slam.rejection);
+      return std::make_unique<SlamSystem>(make_rgbd_rig(settings), std::move(vocabulary), slam,
+                                          std::move(detector));
     }
   }
   throw Error("unknown tracker");

@@ -36,8 +36,16 @@ float FrameBuilder::sample_depth(const cv::Mat& depth, const cv::Point2f& pixel)
 }
 
 Frame FrameBuilder::build(std::uint64_t id, const RgbdFrame& image, const cv::Mat& mask) const {
+  return build(id, image, extract(image, mask));
+}
+
+OrbFeatures FrameBuilder::extract(const RgbdFrame& image, const cv::Mat& mask) const {
+  return extractor_.extract(image.grey, mask);
+}
+
+Frame FrameBuilder::build(std::uint64_t id, const RgbdFrame& image, OrbFeatures features) const {
   FeatureObservations observations;
-  observations.features = extractor_.extract(image.grey, mask);
+  observations.features = std::move(features);
   const std::size_t n = observations.features.size();
   observations.depth.assign(n, 0.0F);
   observations.u_right.assign(n, -1.0F);

@@ -29,6 +29,10 @@ class FrameBuilder {
   // `mask` (optional CV_8UC1): 0 where no keypoint may be detected.
   [[nodiscard]] Frame build(std::uint64_t id, const RgbdFrame& image,
                             const cv::Mat& mask = {}) const;
+  // The two halves of build(), for a caller that filters the features in between (dynamic
+  // feature rejection): extraction, then depth sampling and the frame.
+  [[nodiscard]] OrbFeatures extract(const RgbdFrame& image, const cv::Mat& mask = {}) const;
+  [[nodiscard]] Frame build(std::uint64_t id, const RgbdFrame& image, OrbFeatures features) const;
   [[nodiscard]] const CameraRig& rig() const { return *rig_; }
   [[nodiscard]] const OrbExtractor& extractor() const { return extractor_; }
 

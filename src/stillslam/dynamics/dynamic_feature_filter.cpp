@@ -1,0 +1,195 @@
+#include "stillslam/dynamics/dynamic_feature_filter.hpp"
+
+#include <algorithm>
+
+#include "stillslam/dynamics/mobility_threshold.hpp"
+#include "stillslam/dynamics/region_state.hpp"
+
+namespace stillslam {
+namespace {
+
+bool is_dynamic_class(const SemanticRegion& region) {
+  return region.motion.category == MotionCategory::dynamic;
+}
+
+bool is_potential_class(const SemanticRegion& region) {
+  return region.motion.category == MotionCategory::potentially_dynamic;
+}
+
+// Which keypoints lie in which region, by box and by mask, computed once per frame.
+struct Membership {
+  std::vector<std::vector<bool>> in_box;   // [region][keypoint]
+  std::vector<std::vector<bool>> in_mask;  // [region][keypoint]
+  std::vector<bool> in_movable_box;        // [keypoint]
+
+  Membership(const OrbFeatures& features, const std::vector<SemanticRegion>& regions)
+      : in_box(regions.size()), in_mask(regions.size()), in_movable_box(features.size(), false) {
+    for (std::size_t r = 0; r < regions.size(); ++r) {
+      in_box[r].assign(features.size(), false);
+      in_mask[r].assign(features.size(), false);
+      for (std::size_t i = 0; i < features.size(); ++i) {
+        const cv::Point2f pixel = features.keypoints[i].pt;
+        if (regions[r].in_box(pixel)) {
+          in_box[r][i] = true;
+          in_mask[r][i] = regions[r].in_mask(pixel);
+          in_movable_box[i] = in_movable_box[i] || regions[r].is_movable();
+        }
+      }
+    }
+  }
+};
+
+}  // namespace
+
+int DynamicClassification::dynamic_count() const {
+  return static_cast<int>(std::count(dynamic.begin(), dynamic.end(), true));
+}
+
+DynamicFeatureFilter::DynamicFeatureFilter(DynamicsSettings settings, PinholeCamera camera)
+    : settings_(std::move(settings)), epipolar_(settings_.epipolar, std::move(camera)) {}
+
+DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
+                                                     const OrbFeatures& features,
+                                                     const std::vector<SemanticRegion>& regions) {
+  const std::size_t n = features.size();
+  DynamicClassification result;
+  result.dynamic.assign(n, false);
+  result.region_moving.assign(regions.size(), false);
+  const DynamicStrategy strategy = settings_.strategy;
+  if (strategy == DynamicStrategy::none) {
+    return result;
+  }
+  const Membership membership(features, regions);
+
+  // The mobility of each keypoint's mask (0 outside every mask): eq. 3 for every strategy.
+  std::vector<double> mask_mobility(n, 0.0);
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (membership.in_mask[r][i]) {
+        mask_mobility[i] = std::max(mask_mobility[i], regions[r].motion.mobility);
+      }
+    }
+  }
+  result.dynamic_frame = is_dynamic_frame(mask_mobility, settings_.mobility);
+
+  EpipolarEvidence evidence;
+  const bool uses_epipolar = strategy != DynamicStrategy::mobility;
+  if (uses_epipolar) {
+    std::vector<bool> reference(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      reference[i] = !membership.in_movable_box[i];
+    }
+    evidence = epipolar_.measure(grey, features, reference, membership.in_movable_box);
+    result.has_fundamental = evidence.fundamental.has_value();
+  }
+  const double epsilon = settings_.epipolar.threshold_px;
+  std::vector<bool> outlier(n, false);
+  for (std::size_t i = 0; uses_epipolar && i < n; ++i) {
+    if (evidence.measured(i)) {
+      ++result.epipolar_measured;
+      outlier[i] = evidence.distance[i] > epsilon;
+      result.epipolar_outliers += outlier[i] ? 1 : 0;
+    }
+  }
+  // Eq. 4 over the keypoints of a potentially dynamic region (its mask; the box without one).
+  auto judge_potential_region = [&](std::size_t r) {
+    int points = 0;
+    int outliers = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (membership.in_mask[r][i] && evidence.measured(i)) {
+        ++points;
+        outliers += outlier[i] ? 1 : 0;
+      }
+    }
+    return potential_region_state(outliers, points, settings_.region_state) == RegionState::moving;
+  };
+
+  switch (strategy) {
+    case DynamicStrategy::none:
+      break;
+    case DynamicStrategy::yolov7_epipolar:
+      for (std::size_t r = 0; r < regions.size(); ++r) {
+        result.region_moving[r] = is_dynamic_class(regions[r]);
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        bool in_dynamic_box = false;
+        for (std::size_t r = 0; r < regions.size(); ++r) {
+          in_dynamic_box = in_dynamic_box || (membership.in_box[r][i] && is_dynamic_class(regions[r]));
+        }
+        result.dynamic[i] = membership.in_movable_box[i] &&
+                            (outlier[i] || (in_dynamic_box && !evidence.measured(i)));
+      }
+      break;
+    case DynamicStrategy::ypl:
+      for (std::size_t r = 0; r < regions.size(); ++r) {
+        if (is_dynamic_class(regions[r])) {
+          result.region_moving[r] = true;
+          for (std::size_t i = 0; i < n; ++i) {
+            if (membership.in_box[r][i] && (outlier[i] || !evidence.measured(i))) {
+              result.dynamic[i] = true;
+            }
+          }
+        } else if (is_potential_class(regions[r]) && judge_potential_region(r)) {
+          result.region_moving[r] = true;
+          for (std::size_t i = 0; i < n; ++i) {
+            result.dynamic[i] = result.dynamic[i] || membership.in_box[r][i];
+          }
+        }
+      }
+      break;
+    case DynamicStrategy::mobility: {
+      const MobilityDecision decision = decide_by_mobility(mask_mobility, settings_.mobility);
+      result.dynamic = decision.dynamic;
+      result.mobility_threshold = decision.threshold;
+      result.filtering_abandoned = decision.abandoned;
+      for (std::size_t r = 0; r < regions.size(); ++r) {
+        result.region_moving[r] = !decision.abandoned && regions[r].motion.mobility > decision.threshold;
+      }
+      break;
+    }
+    case DynamicStrategy::combined: {
+      std::vector<double> mobility(n, 0.0);
+      for (std::size_t r = 0; r < regions.size(); ++r) {
+        const bool moving =
+            is_dynamic_class(regions[r]) || (is_potential_class(regions[r]) && judge_potential_region(r));
+        result.region_moving[r] = moving;
+        for (std::size_t i = 0; moving && i < n; ++i) {
+          if (membership.in_mask[r][i]) {
+            mobility[i] = std::max(mobility[i], regions[r].motion.mobility);
+          }
+        }
+      }
+      const MobilityDecision decision = decide_by_mobility(mobility, settings_.mobility);
+      result.mobility_threshold = decision.threshold;
+      result.filtering_abandoned = decision.abandoned;
+      if (decision.abandoned) {
+        std::fill(result.region_moving.begin(), result.region_moving.end(), false);
+        break;
+      }
+      result.dynamic = decision.dynamic;
+      // The rest of a dynamic class's box is judged by the epipolar test, within eq. 1's budget:
+      // pose estimation keeps at least min_static_points (a bad F can flag a whole box).
+      std::vector<std::size_t> box_outliers;
+      for (std::size_t i = 0; i < n; ++i) {
+        bool in_dynamic_box = false;
+        for (std::size_t r = 0; r < regions.size(); ++r) {
+          in_dynamic_box = in_dynamic_box || (is_dynamic_class(regions[r]) &&
+                                              membership.in_box[r][i] && !membership.in_mask[r][i]);
+        }
+        if (in_dynamic_box && outlier[i] && !result.dynamic[i]) {
+          box_outliers.push_back(i);
+        }
+      }
+      if (decision.static_points - static_cast<int>(box_outliers.size()) >=
+          settings_.mobility.min_static_points) {
+        for (std::size_t i : box_outliers) {
+          result.dynamic[i] = true;
+        }
+      }
+      break;
+    }
+  }
+  return result;
+}
+
+}  // namespace stillslam

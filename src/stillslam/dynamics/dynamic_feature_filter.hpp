@@ -1,0 +1,59 @@
+#pragma once
+// Which keypoints of a frame lie on moving objects, by the strategy the settings choose. The
+// strategies differ in how they use the regions and the epipolar test:
+//
+//  yolov7_epipolar  a point in the box of a dynamic or potentially dynamic class is dynamic when
+//                   its epipolar distance exceeds ε (and, in a dynamic class's box, when it has
+//                   no reliable correspondence to test); every other point is kept.
+//  ypl              dynamic regions lose their epipolar outliers (their static points are kept);
+//                   a potentially dynamic region is moving by eq. 4 and then loses all points.
+//  mobility         points inside masks are dynamic when their class's mobility exceeds the
+//                   adaptive m_th (eq. 1).
+//  combined         masks of dynamic classes, and of potentially dynamic regions that eq. 4
+//                   finds moving, by eq. 1 with the adaptive m_th; the rest of a dynamic class's
+//                   box (background beside the person) by the epipolar test.
+//
+// Points that no region covers are always kept: the pose optimiser's robust kernel and the
+// map's culling handle what detection misses.
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "stillslam/camera/pinhole_camera.hpp"
+#include "stillslam/dynamics/dynamics_settings.hpp"
+#include "stillslam/dynamics/epipolar_check.hpp"
+#include "stillslam/dynamics/semantic_regions.hpp"
+#include "stillslam/features/orb_extractor.hpp"
+
+namespace stillslam {
+
+struct DynamicClassification {
+  std::vector<bool> dynamic;        // per keypoint
+  std::vector<bool> region_moving;  // per region: judged moving in this frame
+  bool dynamic_frame = false;       // eq. 3
+  double mobility_threshold = 0.0;  // m_th of eq. 1 (mobility and combined)
+  bool filtering_abandoned = false;
+  bool has_fundamental = false;
+  int epipolar_measured = 0;
+  int epipolar_outliers = 0;
+
+  [[nodiscard]] int dynamic_count() const;
+};
+
+class DynamicFeatureFilter {
+ public:
+  DynamicFeatureFilter(DynamicsSettings settings, PinholeCamera camera);
+
+  // `grey` is the image the features come from; it is remembered for the next frame's
+  // epipolar test, so frames must come in order.
+  DynamicClassification classify(const cv::Mat& grey, const OrbFeatures& features,
+                                 const std::vector<SemanticRegion>& regions);
+
+  [[nodiscard]] const DynamicsSettings& settings() const { return settings_; }
+
+ private:
+  DynamicsSettings settings_;
+  EpipolarCheck epipolar_;
+};
+
+}  // namespace stillslam

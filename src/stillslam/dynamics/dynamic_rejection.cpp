@@ -1,0 +1,78 @@
+#include "stillslam/dynamics/dynamic_rejection.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include "stillslam/features/feature_subset.hpp"
+#include "stillslam/util/error.hpp"
+#include "stillslam/util/stopwatch.hpp"
+
+namespace stillslam {
+
+DynamicRejection::DynamicRejection(DynamicRejectionSettings settings, PinholeCamera camera,
+                                   std::unique_ptr<ObjectDetector> detector)
+    : settings_(std::move(settings)),
+      detector_(std::move(detector)),
+      filter_(settings_.dynamics, std::move(camera)) {
+  if (detector_ == nullptr && settings_.dynamics.strategy != DynamicStrategy::none) {
+    throw Error("dynamic strategy '" + std::string(to_string(settings_.dynamics.strategy)) +
+                "' needs an object detector");
+  }
+}
+
+RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures features,
+                                           const FeatureExtraction& extract) {
+  RejectionOutcome outcome;
+  if (settings_.dynamics.strategy == DynamicStrategy::none) {
+    outcome.kept = std::move(features);
+    return outcome;
+  }
+  Stopwatch clock;
+  std::vector<Detection> detections = detector_->detect(image.colour);
+  outcome.detection_ms = clock.elapsed_ms();
+
+  clock.restart();
+  attach_instance_masks(detections, image.depth, image.grey.size(), settings_.masks);
+  outcome.regions = make_semantic_regions(std::move(detections), settings_.policy);
+  outcome.classification = filter_.classify(image.grey, features, outcome.regions);
+  const std::vector<bool>& dynamic = outcome.classification.dynamic;
+  std::vector<bool> keep(dynamic.size());
+  for (std::size_t i = 0; i < dynamic.size(); ++i) {
+    keep[i] = !dynamic[i];
+    if (dynamic[i]) {
+      outcome.dynamic_pixels.push_back(features.keypoints[i].pt);
+    }
+  }
+  outcome.semantics.dynamic_frame = outcome.classification.dynamic_frame;
+  outcome.semantics.rejected_keypoints = static_cast<int>(outcome.dynamic_pixels.size());
+  cv::Mat moving;
+  if (outcome.semantics.dynamic_frame || !outcome.dynamic_pixels.empty()) {
+    moving = dynamic_region_mask(outcome.regions, outcome.classification.region_moving,
+                                 image.grey.size());
+  }
+  if (outcome.dynamic_pixels.empty()) {
+    outcome.kept = std::move(features);
+  } else if (settings_.dynamics.reextract_radius_px > 0) {
+    cv::Mat allowed = 255 - moving;
+    for (const cv::Point2f& pixel : outcome.dynamic_pixels) {
+      cv::circle(allowed, pixel, settings_.dynamics.reextract_radius_px, cv::Scalar(0),
+                 cv::FILLED);
+    }
+    outcome.kept = extract(allowed);
+  } else {
+    outcome.kept = select_features(features, keep);
+  }
+  if (outcome.semantics.dynamic_frame) {
+    outcome.semantics.dynamic_mask = std::move(moving);
+  }
+  outcome.dynamics_ms = clock.elapsed_ms();
+  return outcome;
+}
+
+std::unique_ptr<ObjectDetector> make_detector_for(const DynamicRejectionSettings& settings) {
+  if (settings.dynamics.strategy == DynamicStrategy::none) {
+    return nullptr;
+  }
+  return make_detector(settings.detector);
+}
+
+}  // namespace stillslam

@@ -1,0 +1,66 @@
+#pragma once
+// The dynamics stage of a frame: detect objects, give them instance masks, turn them into
+// regions by the class policy, decide which keypoints are on moving objects, and hand tracking
+// only the others. A thin orchestrator over the detector, the mask fusion and the filter.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "stillslam/camera/pinhole_camera.hpp"
+#include "stillslam/dynamics/dynamic_feature_filter.hpp"
+#include "stillslam/dynamics/dynamics_settings.hpp"
+#include "stillslam/dynamics/semantic_regions.hpp"
+#include "stillslam/features/orb_extractor.hpp"
+#include "stillslam/io/rgbd_dataset.hpp"
+#include "stillslam/map/frame.hpp"
+#include "stillslam/semantics/class_policy.hpp"
+#include "stillslam/semantics/instance_masks.hpp"
+#include "stillslam/semantics/object_detector.hpp"
+
+namespace stillslam {
+
+struct DynamicRejectionSettings {
+  DetectorSettings detector;
+  ClassPolicy policy = ClassPolicy::ypl();
+  InstanceMaskSettings masks;
+  DynamicsSettings dynamics;
+};
+
+struct RejectionOutcome {
+  OrbFeatures kept;                         // the features tracking may use
+  std::vector<cv::Point2f> dynamic_pixels;  // the rejected keypoints (distorted pixels)
+  std::vector<SemanticRegion> regions;
+  DynamicClassification classification;
+  FrameSemantics semantics;
+  double detection_ms = 0.0;
+  double dynamics_ms = 0.0;
+};
+
+class DynamicRejection {
+ public:
+  // `detector` may be null only with strategy none.
+  DynamicRejection(DynamicRejectionSettings settings, PinholeCamera camera,
+                   std::unique_ptr<ObjectDetector> detector);
+
+  // Extracts features from the frame's grey image; 0 in the mask = no keypoint there.
+  using FeatureExtraction = std::function<OrbFeatures(const cv::Mat& mask)>;
+
+  // Frames must come in order (the epipolar test compares consecutive frames). `features` come
+  // from `extract` without a mask; `extract` is called again when keypoints were rejected (see
+  // DynamicsSettings::reextract_radius_px).
+  RejectionOutcome process(const RgbdFrame& image, OrbFeatures features,
+                           const FeatureExtraction& extract);
+
+  [[nodiscard]] const DynamicRejectionSettings& settings() const { return settings_; }
+
+ private:
+  DynamicRejectionSettings settings_;
+  std::unique_ptr<ObjectDetector> detector_;
+  DynamicFeatureFilter filter_;
+};
+
+// The detector the settings name when the strategy needs one, else null.
+[[nodiscard]] std::unique_ptr<ObjectDetector> make_detector_for(
+    const DynamicRejectionSettings& settings);
+
+}  // namespace stillslam

@@ -1,0 +1,72 @@
+#pragma once
+// Settings of dynamic-feature rejection, with the papers' defaults where they give one.
+#include <string_view>
+
+#include "stillslam/solve/fundamental_ransac.hpp"
+
+namespace stillslam {
+
+// Dynamics.strategy: which paper's method decides which keypoints are on moving objects.
+enum class DynamicStrategy {
+  none,             // ORB-SLAM: every keypoint is used
+  yolov7_epipolar,  // Hu, Li, Shen: points in movable objects' boxes that violate the epipolar
+                    // constraint (eq. 11) are dropped
+  ypl,              // YPL-SLAM: dynamic regions lose their epipolar outliers, potentially dynamic
+                    // regions are judged whole by eq. 4
+  mobility,         // lightweight substation vSLAM: points in masks of classes whose mobility
+                    // exceeds the adaptive threshold m_th (eq. 1) are dropped
+  combined,         // ours: masks of dynamic classes by eq. 1, the rest of their boxes by the
+                    // epipolar test, potentially dynamic regions by eq. 4 (see
+                    // dynamic_feature_filter.hpp)
+};
+
+std::string_view to_string(DynamicStrategy strategy);
+// Throws stillslam::Error listing the strategies for an unknown name.
+DynamicStrategy parse_dynamic_strategy(std::string_view name);
+
+struct EpipolarCheckSettings {
+  // ε of the enhanced-YOLOv7 paper (empirical, no value printed) and the YPL-SLAM distance
+  // threshold; 1 px as DS-SLAM, the epipolar test both build on.
+  double threshold_px = 1.0;
+  // F from the static candidates' correspondences (ORB-SLAM initializer RANSAC, sigma 1 px).
+  solve::FundamentalSettings fundamental{};
+  // Pyramidal Lucas-Kanade from the current keypoints back into the previous image.
+  int flow_window_px = 21;
+  int flow_levels = 3;
+  // A correspondence whose forward-backward round trip misses by more than this is unreliable
+  // and is not measured.
+  double max_round_trip_px = 1.0;
+};
+
+struct RegionStateSettings {
+  // Eq. 4, T = 1 / (1 + exp(-(N_m + 1) / N_a)): a potentially dynamic region is moving when
+  // T exceeds this. T lies in (0.5, 0.73] for N_m <= N_a; 0.6 means about 40 % outliers. The
+  // paper sets the threshold per application and prints none.
+  double moving_threshold = 0.6;
+  int min_points = 5;  // fewer keypoints in the region: its state is unknown and it is kept
+};
+
+struct MobilitySettings {
+  // Eq. 1: a point inside a mask is dynamic when the class mobility m > m_th; m_th starts at
+  // 0.25 and rises by 0.1 while fewer than `min_static_points` static points remain; at 1 the
+  // frame is left unfiltered.
+  double initial_threshold = 0.25;
+  double step = 0.1;
+  int min_static_points = 80;
+  // Eq. 3: the frame is dynamic when the share of its points that are dynamic under m_th = 0.5
+  // exceeds 1 / N, i.e. more than one point.
+  double dynamic_frame_threshold = 0.5;
+};
+
+struct DynamicsSettings {
+  DynamicStrategy strategy = DynamicStrategy::combined;
+  // After rejection, extract the features again with the moving objects masked out (and a
+  // disc of this radius around every other rejected keypoint), so the frame spends its whole
+  // feature budget on the still scene; 0 keeps the first extraction's survivors only.
+  int reextract_radius_px = 8;
+  EpipolarCheckSettings epipolar;
+  RegionStateSettings region_state;
+  MobilitySettings mobility;
+};
+
+}  // namespace stillslam

@@ -1,0 +1,49 @@
+#pragma once
+// The epipolar test between consecutive frames (enhanced-YOLOv7 paper eq. 11; YPL-SLAM eqs 1-3):
+// each current keypoint is followed back into the previous image by pyramidal Lucas-Kanade,
+// F is estimated by RANSAC from the correspondences of points outside movable objects, and the
+// points to be judged get their distance to the epipolar line F p_previous.
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "stillslam/camera/pinhole_camera.hpp"
+#include "stillslam/dynamics/dynamics_settings.hpp"
+#include "stillslam/features/orb_extractor.hpp"
+
+namespace stillslam {
+
+struct EpipolarEvidence {
+  std::optional<Eigen::Matrix3d> fundamental;  // p_current^T F p_previous = 0 (undistorted px)
+  // Per keypoint, pixels; NaN where it was not asked for, has no reliable correspondence, or
+  // no F could be estimated.
+  std::vector<double> distance;
+  int reference_pairs = 0;  // correspondences F was estimated from
+  int fundamental_inliers = 0;
+
+  [[nodiscard]] bool measured(std::size_t i) const { return distance[i] == distance[i]; }
+};
+
+class EpipolarCheck {
+ public:
+  EpipolarCheck(EpipolarCheckSettings settings, PinholeCamera camera);
+
+  // `reference[i]`: keypoint i lies outside every movable object and may support F;
+  // `judged[i]`: keypoint i needs its distance. Without a previous image nothing is measured.
+  // Either way `grey` becomes the previous image of the next call.
+  EpipolarEvidence measure(const cv::Mat& grey, const OrbFeatures& features,
+                           const std::vector<bool>& reference, const std::vector<bool>& judged);
+
+  [[nodiscard]] const EpipolarCheckSettings& settings() const { return settings_; }
+
+ private:
+  [[nodiscard]] std::vector<cv::Point2f> undistort(const std::vector<cv::Point2f>& pixels) const;
+
+  EpipolarCheckSettings settings_;
+  PinholeCamera camera_;
+  std::vector<cv::Mat> previous_pyramid_;
+};
+
+}  // namespace stillslam

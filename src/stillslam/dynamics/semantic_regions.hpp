@@ -1,0 +1,34 @@
+#pragma once
+// A frame's detections as regions of the image with a motion category and a mobility (YPL-SLAM
+// §3.2 region division; the lightweight paper's mobility values), from the class policy.
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "stillslam/semantics/class_policy.hpp"
+#include "stillslam/semantics/detection.hpp"
+
+namespace stillslam {
+
+struct SemanticRegion {
+  Detection detection;  // box and fused instance mask (empty mask = the box)
+  ClassMotion motion;
+
+  [[nodiscard]] bool in_box(cv::Point2f pixel) const { return detection.box.contains(pixel); }
+  [[nodiscard]] bool in_mask(cv::Point2f pixel) const { return covers(detection, pixel); }
+  [[nodiscard]] bool is_movable() const {
+    return motion.category == MotionCategory::dynamic ||
+           motion.category == MotionCategory::potentially_dynamic;
+  }
+};
+
+// One region per detection the policy lists (unlisted classes are background).
+[[nodiscard]] std::vector<SemanticRegion> make_semantic_regions(std::vector<Detection> detections,
+                                                                const ClassPolicy& policy);
+
+// CV_8U image of `size`, 255 where a region of a dynamic class (or a potentially dynamic one in
+// `moving`) has its mask: what a keyframe keeps of its frame's semantics.
+[[nodiscard]] cv::Mat dynamic_region_mask(const std::vector<SemanticRegion>& regions,
+                                          const std::vector<bool>& moving, cv::Size size);
+
+}  // namespace stillslam

@@ -1,0 +1,160 @@
+#include "stillslam/semantics/instance_masks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <opencv2/imgproc.hpp>
+
+namespace stillslam {
+namespace {
+
+// The object's depth: the nearest strong peak of the core's depth histogram, refined to the
+// median of the core depths in that peak's bin and its neighbours.
+std::optional<float> dominant_near_depth(const cv::Mat& depth, const cv::Rect& core,
+                                         const DepthMaskSettings& settings) {
+  std::vector<float> values;
+  values.reserve(static_cast<std::size_t>(core.area()));
+  for (int v = core.y; v < core.y + core.height; ++v) {
+    const float* row = depth.ptr<float>(v);
+    for (int u = core.x; u < core.x + core.width; ++u) {
+      if (row[u] > 0.0F && std::isfinite(row[u])) {
+        values.push_back(row[u]);
+      }
+    }
+  }
+  if (static_cast<int>(values.size()) < settings.min_core_pixels) {
+    return std::nullopt;
+  }
+  const auto [min_it, max_it] = std::minmax_element(values.begin(), values.end());
+  const double bin = settings.bin_m;
+  const auto bins = static_cast<std::size_t>((*max_it - *min_it) / bin) + 1;
+  std::vector<int> histogram(bins, 0);
+  for (float z : values) {
+    ++histogram[static_cast<std::size_t>((z - *min_it) / bin)];
+  }
+  // Smooth over neighbouring bins so a layer split across a bin edge still counts as one.
+  std::vector<int> smoothed(bins, 0);
+  for (std::size_t b = 0; b < bins; ++b) {
+    smoothed[b] = histogram[b] + (b > 0 ? histogram[b - 1] : 0) + (b + 1 < bins ? histogram[b + 1] : 0);
+  }
+  const int highest = *std::max_element(smoothed.begin(), smoothed.end());
+  std::size_t peak = 0;
+  for (std::size_t b = 0; b < bins; ++b) {
+    const bool is_local_peak =
+        (b == 0 || smoothed[b] >= smoothed[b - 1]) && (b + 1 == bins || smoothed[b] >= smoothed[b + 1]);
+    if (is_local_peak && smoothed[b] >= settings.peak_share * highest) {
+      peak = b;
+      break;
+    }
+  }
+  const float low = *min_it + static_cast<float>((static_cast<double>(peak) - 1.0) * bin);
+  const float high = *min_it + static_cast<float>((static_cast<double>(peak) + 2.0) * bin);
+  std::vector<float> layer;
+  for (float z : values) {
+    if (z >= low && z < high) {
+      layer.push_back(z);
+    }
+  }
+  auto middle = layer.begin() + static_cast<std::ptrdiff_t>(layer.size() / 2);
+  std::nth_element(layer.begin(), middle, layer.end());
+  return *middle;
+}
+
+}  // namespace
+
+cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
+                            const DepthMaskSettings& settings) {
+  const cv::Rect box = roi & cv::Rect(0, 0, depth.cols, depth.rows);
+  if (box.empty() || depth.type() != CV_32FC1) {
+    return {};
+  }
+  const int core_w = std::max(1, static_cast<int>(box.width * settings.core_fraction));
+  const int core_h = std::max(1, static_cast<int>(box.height * settings.core_fraction));
+  const cv::Rect core(box.x + (box.width - core_w) / 2, box.y + (box.height - core_h) / 2, core_w,
+                      core_h);
+  const std::optional<float> layer = dominant_near_depth(depth, core, settings);
+  if (!layer) {
+    return {};
+  }
+  const auto low = static_cast<float>(*layer - settings.front_m);
+  const auto high = static_cast<float>(*layer + settings.back_m);
+  cv::Mat mask(box.size(), CV_8U, cv::Scalar(0));
+  for (int v = 0; v < box.height; ++v) {
+    const float* row = depth.ptr<float>(box.y + v);
+    auto* out = mask.ptr<unsigned char>(v);
+    for (int u = 0; u < box.width; ++u) {
+      const float z = row[box.x + u];
+      out[u] = (z >= low && z <= high) ? 255 : 0;
+    }
+  }
+  if (settings.close_radius_px > 0) {
+    const int size = 2 * settings.close_radius_px + 1;
+    const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {size, size});
+    cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
+    cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, kernel);
+  }
+  // The object is what touches the core; other pixels at the same depth (a table edge beside a
+  // person) are separate components.
+  cv::Mat labels;
+  const int count = cv::connectedComponents(mask, labels, 8, CV_32S);
+  if (count <= 1) {
+    return {};
+  }
+  std::vector<int> core_hits(static_cast<std::size_t>(count), 0);
+  const cv::Rect local_core = core - box.tl();
+  for (int v = local_core.y; v < local_core.y + local_core.height; ++v) {
+    const int* row = labels.ptr<int>(v);
+    for (int u = local_core.x; u < local_core.x + local_core.width; ++u) {
+      ++core_hits[static_cast<std::size_t>(row[u])];
+    }
+  }
+  core_hits[0] = 0;
+  const int largest = *std::max_element(core_hits.begin(), core_hits.end());
+  if (largest == 0) {
+    return {};
+  }
+  for (int v = 0; v < mask.rows; ++v) {
+    const int* row = labels.ptr<int>(v);
+    auto* out = mask.ptr<unsigned char>(v);
+    for (int u = 0; u < mask.cols; ++u) {
+      // Keep every component with a real share of the core (a person split by an arm).
+      const int hits = core_hits[static_cast<std::size_t>(row[u])];
+      out[u] = hits > 0 && hits * 10 >= largest ? 255 : 0;
+    }
+  }
+  return mask;
+}
+
+void fuse_instance_mask(Detection& detection, cv::Mat segmentation, cv::Size image_size,
+                        const MaskFusionSettings& settings) {
+  const cv::Rect roi = pixel_rect(detection.box, image_size);
+  if (segmentation.empty() || roi.empty() || segmentation.size() != roi.size()) {
+    detection.mask.release();
+    detection.mask_roi = roi;
+    return;
+  }
+  // Eq. 4: s_o = area(seg) / area(box).
+  const double s_o = static_cast<double>(cv::countNonZero(segmentation)) / roi.area();
+  if (s_o > settings.min_area_ratio) {
+    detection.mask = std::move(segmentation);
+  } else {
+    detection.mask.release();
+  }
+  detection.mask_roi = roi;
+}
+
+void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& depth,
+                           cv::Size image_size, const InstanceMaskSettings& settings) {
+  for (Detection& detection : detections) {
+    cv::Mat segmentation;
+    if (detection.has_mask()) {
+      segmentation = detection.mask;
+    } else if (settings.depth_masks && !depth.empty()) {
+      segmentation = segment_depth_layer(depth, pixel_rect(detection.box, image_size), settings.depth);
+    }
+    fuse_instance_mask(detection, std::move(segmentation), image_size, settings.fusion);
+  }
+}
+
+}  // namespace stillslam

@@ -1,0 +1,57 @@
+#pragma once
+// Instance masks for box-only detectors. For RGB-D a box holds the object and whatever lies
+// behind it; the object is the box's dominant near depth layer (the lightweight substation
+// paper's segmentation role, taken here by depth). Then the paper's eq. 4 decides per object
+// whether the segmentation or the plain box is the better mask.
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "stillslam/semantics/detection.hpp"
+
+namespace stillslam {
+
+struct DepthMaskSettings {
+  // Depths of the central part of the box (this fraction of its width and height) vote for the
+  // object's layer: an object fills the middle of its own box.
+  double core_fraction = 0.5;
+  double bin_m = 0.05;  // histogram bin of the vote
+  // The layer is the nearest histogram peak holding at least this share of the highest one:
+  // the detected object occludes what is behind it, so among strong layers it is in front.
+  double peak_share = 0.3;
+  // Pixels from this much in front of the layer to this much behind it are the object (a
+  // person is about half a metre deep, arms reaching forward included).
+  double front_m = 0.4;
+  double back_m = 0.4;
+  int min_core_pixels = 30;  // fewer valid core depths: no mask (eq. 4 then keeps the box)
+  int close_radius_px = 4;   // closes depth holes inside the silhouette (Kinect edge dropouts)
+};
+
+struct MaskFusionSettings {
+  // Eq. 4: keep the segmentation when s_o = area(seg) / area(box) exceeds t_o.
+  double min_area_ratio = 0.25;
+};
+
+struct InstanceMaskSettings {
+  bool depth_masks = true;  // segment box-only detections from depth (RGB-D)
+  DepthMaskSettings depth;
+  MaskFusionSettings fusion;
+};
+
+// Box-local CV_8U mask (255 = object) of the dominant near depth layer inside `roi` of `depth`
+// (CV_32F metres, 0 = no reading), or an empty Mat when the box has too little depth.
+[[nodiscard]] cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
+                                          const DepthMaskSettings& settings);
+
+// Eq. 4 of the lightweight substation vSLAM: obj_mask = seg_mask when s_o > t_o, else the box
+// (an empty mask: covers() then answers by the box). `segmentation` is box-local over
+// pixel_rect(detection.box, image_size).
+void fuse_instance_mask(Detection& detection, cv::Mat segmentation, cv::Size image_size,
+                        const MaskFusionSettings& settings);
+
+// Gives every detection its fused mask: the model's own mask when it has one, otherwise (when
+// enabled and depth is given) the depth layer, each put through eq. 4.
+void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& depth,
+                           cv::Size image_size, const InstanceMaskSettings& settings);
+
+}  // namespace stillslam

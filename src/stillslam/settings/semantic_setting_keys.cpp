@@ -1,0 +1,167 @@
+// The keys of the semantics and dynamics stages: which detector, which class policy, how masks
+// are made, and which dynamic-feature strategy with which thresholds.
+#include <algorithm>
+#include <string>
+
+#include "stillslam/semantics/coco_classes.hpp"
+#include "stillslam/settings/setting_key_builders.hpp"
+#include "stillslam/util/error.hpp"
+
+namespace stillslam {
+namespace {
+
+using namespace setting_keys;  // NOLINT(google-build-using-namespace): the table's vocabulary
+
+constexpr Rule<double> kOpenUnitInterval{[](double x) { return x > 0.0 && x < 1.0; },
+                                         "must be in (0, 1)"};
+constexpr Rule<double> kSigmoidRange{[](double x) { return x >= 0.5 && x < 1.0; },
+                                     "must be in [0.5, 1): eq. 4 gives T > 0.5"};
+
+template <typename Field>
+SettingKey text_key(std::string name, std::string help, Field field) {
+  return {std::move(name),
+          {},
+          std::move(help),
+          false,
+          [field](Settings& s, const SettingValue& v) { field(s) = v.as_string(); },
+          [field](const Settings& s) { return std::string(field(s)); }};
+}
+
+template <typename Field>
+SettingKey flag_key(std::string name, std::string help, Field field) {
+  return {std::move(name),
+          {},
+          std::move(help),
+          false,
+          [field](Settings& s, const SettingValue& v) { field(s) = v.as_flag(); },
+          [field](const Settings& s) { return std::string(field(s) ? "1" : "0"); }};
+}
+
+SettingKey strategy_key() {
+  return {"Dynamics.strategy",
+          {},
+          "which keypoints on moving objects are rejected: none (ORB-SLAM), yolov7_epipolar, "
+          "ypl, mobility or combined (default)",
+          false,
+          [](Settings& s, const SettingValue& v) {
+            try {
+              s.dynamics.strategy = parse_dynamic_strategy(v.as_string());
+            } catch (const Error& error) {
+              throw SettingValueProblem(error.what());
+            }
+          },
+          [](const Settings& s) { return std::string(to_string(s.dynamics.strategy)); }};
+}
+
+SettingKey score_threshold_key() {
+  return {"Semantics.scoreThreshold",
+          {},
+          "detections below this score are dropped, in (0, 1); unset = the model's default",
+          false,
+          [](Settings& s, const SettingValue& v) {
+            if (v.kind != SettingValue::Kind::integer && v.kind != SettingValue::Kind::real &&
+                v.text.empty()) {
+              s.detector.score_threshold.reset();  // describe() prints the unset value empty
+              return;
+            }
+            const double value = v.as_real();
+            check(kOpenUnitInterval, value);
+            s.detector.score_threshold = static_cast<float>(value);
+          },
+          [](const Settings& s) {
+            return s.detector.score_threshold ? print_real(*s.detector.score_threshold)
+                                              : std::string();
+          }};
+}
+
+SettingKey policy_key() {
+  return {"Semantics.policy",
+          {},
+          "class policy preset: ypl (YPL-SLAM Table 1, default) or lightweight (the substation "
+          "paper's 20 classes and mobilities)",
+          false,
+          [](Settings& s, const SettingValue& v) {
+            try {
+              s.class_policy.use_preset(v.as_string());
+            } catch (const Error& error) {
+              throw SettingValueProblem(error.what());
+            }
+          },
+          [](const Settings& s) { return s.class_policy.name(); }};
+}
+
+// Semantics.class.<name> for every COCO class, spaces written as underscores.
+SettingKey class_key(std::string_view coco_name) {
+  std::string key_name(coco_name);
+  std::replace(key_name.begin(), key_name.end(), ' ', '_');
+  const std::string name(coco_name);
+  return {"Semantics.class." + key_name,
+          {},
+          "motion of '" + name +
+              "': dynamic | potentially_dynamic | static_object [:mobility], a mobility in "
+              "[0, 1], or unlisted",
+          false,
+          [name](Settings& s, const SettingValue& v) {
+            try {
+              s.class_policy.set(name, parse_class_motion(v.as_string()));
+            } catch (const Error& error) {
+              throw SettingValueProblem(error.what());
+            }
+          },
+          [name](const Settings& s) {
+            return format_class_motion(s.class_policy.lookup(name));
+          }};
+}
+
+}  // namespace
+
+std::vector<SettingKey> semantic_setting_keys() {
+  std::vector<SettingKey> keys;
+  keys.push_back(strategy_key());
+  keys.push_back(real_key(
+      "Dynamics.epipolarThreshold", {},
+      "epipolar distance (px) above which a point in a movable object's box is moving (ε), > 0",
+      kPositive, [](auto& s) -> auto& { return s.dynamics.epipolar.threshold_px; }));
+  keys.push_back(real_key(
+      "Dynamics.regionStateThreshold", {},
+      "a potentially dynamic region is moving when eq. 4's T exceeds this, in [0.5, 1)",
+      kSigmoidRange, [](auto& s) -> auto& { return s.dynamics.region_state.moving_threshold; }));
+  keys.push_back(real_key(
+      "Dynamics.mobilityThreshold", {},
+      "initial m_th of eq. 1: points in masks with a higher mobility are dynamic, in [0, 1]",
+      kUnitInterval, [](auto& s) -> auto& { return s.dynamics.mobility.initial_threshold; }));
+  keys.push_back(real_key(
+      "Dynamics.mobilityStep", {}, "how much m_th rises while too few static points remain, > 0",
+      kPositive, [](auto& s) -> auto& { return s.dynamics.mobility.step; }));
+  keys.push_back(int_key(
+      "Dynamics.minStaticPoints", "static points pose estimation needs before m_th rises, >= 0",
+      kNonNegative, [](auto& s) -> auto& { return s.dynamics.mobility.min_static_points; }));
+  keys.push_back(text_key("Semantics.model",
+                          "object detector model (stillslam detect --list-models), default "
+                          "yolox_nano",
+                          [](auto& s) -> auto& { return s.detector.model; }));
+  keys.push_back(real_key("Semantics.nmsThreshold", {}, "per-class NMS IoU, in [0, 1]",
+                          kUnitInterval,
+                          [](auto& s) -> auto& { return s.detector.nms_iou_threshold; }));
+  keys.push_back(score_threshold_key());
+  keys.push_back({"Semantics.modelsDir",
+                  {},
+                  "folder with the model files; empty = $STILLSLAM_MODELS_DIR or the defaults",
+                  false,
+                  [](Settings& s, const SettingValue& v) { s.detector.models_dir = v.as_string(); },
+                  [](const Settings& s) { return s.detector.models_dir.string(); }});
+  keys.push_back(flag_key("Semantics.depthMasks",
+                          "1 = segment box-only detections from depth (default), 0 = boxes",
+                          [](auto& s) -> auto& { return s.masks.depth_masks; }));
+  keys.push_back(real_key(
+      "Semantics.maskAreaRatio", {},
+      "t_o of eq. 4: a mask covering less of its box than this is replaced by the box, in [0, 1]",
+      kUnitInterval, [](auto& s) -> auto& { return s.masks.fusion.min_area_ratio; }));
+  keys.push_back(policy_key());
+  for (std::string_view name : coco_class_names()) {
+    keys.push_back(class_key(name));
+  }
+  return keys;
+}
+
+}  // namespace stillslam
