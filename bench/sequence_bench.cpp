@@ -34,14 +34,21 @@ struct Row {
   double rpe_rotation = 0.0;
   double fps = 0.0;
   std::map<std::string, TimingSummary> stages;
+  std::string keypoint_precision = "-";  // of the keypoints called dynamic, vs ground-truth masks
+  std::string keypoint_recall = "-";
 };
 
 Row run_one(const fs::path& dataset_dir, const std::string& tracker_name, bool deterministic,
             const std::vector<std::string>& overrides) {
   SettingsLoadResult loaded = load_settings(dataset_dir / "orbslam_settings.yaml");
   Settings& settings = loaded.settings;
+  // "slam:STRATEGY" runs the SLAM system with that dynamic-feature strategy.
   auto all_overrides = overrides;
-  all_overrides.push_back("Run.tracker=" + tracker_name);
+  const auto colon = tracker_name.find(':');
+  all_overrides.push_back("Run.tracker=" + tracker_name.substr(0, colon));
+  if (colon != std::string::npos) {
+    all_overrides.push_back("Dynamics.strategy=" + tracker_name.substr(colon + 1));
+  }
   apply_overrides(settings, all_overrides);
   const RgbdDataset dataset = RgbdDataset::open_tum(dataset_dir);
   const RgbdImageExpectations expect{
@@ -51,6 +58,7 @@ Row run_one(const fs::path& dataset_dir, const std::string& tracker_name, bool d
                               resolve_vocabulary_file(settings, STILLSLAM_DEFAULT_VOCABULARY));
   RunOptions options;
   options.prefetch_frames = static_cast<std::size_t>(settings.run.prefetch_frames);
+  options.ground_truth_masks = GroundTruthMasks::find(dataset_dir);
   const RunOutput output = run_sequence(dataset, expect, *tracker, options);
 
   Row row;
@@ -60,6 +68,16 @@ Row run_one(const fs::path& dataset_dir, const std::string& tracker_name, bool d
   row.tracked = output.statistics.count(TrackingState::ok);
   row.fps = static_cast<double>(row.frames) / output.statistics.wall_seconds();
   row.stages = output.statistics.stage_summaries();
+  const nlohmann::json dynamics = output.statistics.dynamics_json();
+  if (dynamics.is_object() && dynamics.contains("ground_truth")) {
+    const auto& truth = dynamics["ground_truth"];
+    if (!truth["precision"].is_null()) {
+      row.keypoint_precision = fmt::format("{:.3f}", truth["precision"].get<double>());
+    }
+    if (!truth["recall"].is_null()) {
+      row.keypoint_recall = fmt::format("{:.3f}", truth["recall"].get<double>());
+    }
+  }
   if (dataset.ground_truth() && output.trajectory.size() >= 2) {
     const AteResult ate = compute_ate(*dataset.ground_truth(), output.trajectory);
     const RpeResult rpe = compute_rpe(*dataset.ground_truth(), output.trajectory);
@@ -74,17 +92,18 @@ Row run_one(const fs::path& dataset_dir, const std::string& tracker_name, bool d
 void print_table(const std::vector<Row>& rows) {
   std::cout
       << "| sequence | tracker | tracked | ATE RMSE [m] | ATE SD [m] | RPE [m/s] | RPE [deg/s] "
-         "| fps | per-stage ms: median / p95 |\n"
-         "|---|---|---|---|---|---|---|---|---|\n";
+         "| dyn. keypoint precision | recall | fps | per-stage ms: median / p95 |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& row : rows) {
     std::string stages;
     for (const auto& [stage, summary] : row.stages) {
       stages += fmt::format("{} {:.1f}/{:.1f}; ", stage, summary.median, summary.p95);
     }
     std::cout << fmt::format(
-        "| {} | {} | {}/{} | {:.4f} | {:.4f} | {:.4f} | {:.3f} | {:.1f} | {} |\n", row.sequence,
-        row.tracker, row.tracked, row.frames, row.ate_rmse, row.ate_std, row.rpe_translation,
-        row.rpe_rotation, row.fps, stages);
+        "| {} | {} | {}/{} | {:.4f} | {:.4f} | {:.4f} | {:.3f} | {} | {} | {:.1f} | {} |\n",
+        row.sequence, row.tracker, row.tracked, row.frames, row.ate_rmse, row.ate_std,
+        row.rpe_translation, row.rpe_rotation, row.keypoint_precision, row.keypoint_recall, row.fps,
+        stages);
   }
 }
 
@@ -96,13 +115,17 @@ int main(int argc, char** argv) {
   std::vector<std::string> sequences = {"data/7scenes_redkitchen_f000-599",
                                         "data/bonn_crowd_f000-399"};
   std::vector<fs::path> extra;
-  std::vector<std::string> trackers = {"slam", "rgbd-odometry"};
+  std::vector<std::string> trackers = {"slam:combined", "slam:none", "rgbd-odometry"};
   std::vector<std::string> overrides;
   bool realtime = false;
   app.add_option("--shared", shared, "the shared/ folder");
   app.add_option("--sequences", sequences, "sequences relative to --shared");
-  app.add_option("--dataset", extra, "further TUM-layout folders (e.g. from `stillslam synth`)");
-  app.add_option("--trackers", trackers, "trackers to compare");
+  app.add_option("--dataset", extra,
+                 "further TUM-layout folders (e.g. from `stillslam synth`, or dynaug sequences: "
+                 "their masks.txt scores the dynamic keypoints)");
+  app.add_option("--trackers", trackers,
+                 "trackers to compare: slam[:STRATEGY] (none, yolov7_epipolar, ypl, mobility, "
+                 "combined) or rgbd-odometry");
   app.add_option("--set", overrides, "settings overrides KEY=VALUE for every run");
   app.add_flag("--realtime", realtime, "threaded mode instead of deterministic");
   CLI11_PARSE(app, argc, argv);

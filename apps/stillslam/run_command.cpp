@@ -71,6 +71,9 @@ void execute(const RunArguments& args) {
     options.playback_rate = args.playback_rate;
   }
   options.prefetch_frames = static_cast<std::size_t>(settings.run.prefetch_frames);
+  // A sequence with ground-truth dynamic masks (dynaug's masks.txt) gets its keypoint
+  // rejection scored in stats.json.
+  options.ground_truth_masks = GroundTruthMasks::find(args.dataset);
 
   RunOutput output;
   {

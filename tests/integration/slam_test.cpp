@@ -1,9 +1,11 @@
 // The SLAM system end to end through the CLI on synthetic sequences: accuracy on a static room,
-// recovery from a blackout by relocalisation, bit-for-bit determinism.
+// recovery from a blackout by relocalisation, bit-for-bit determinism; and on the real Bonn
+// crowd sequence, dynamic-feature rejection against none.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -99,6 +101,35 @@ TEST_F(SlamSequences, RelocalisesAfterThirtyBlackFrames) {
     EXPECT_EQ(frames[i]["state"], "ok") << "frame " << i;
   }
   EXPECT_LE(result["metrics"]["ate"]["rmse"].get<double>(), 0.005);
+}
+
+// Issue "dynamic feature rejection": real people walking through the Bonn crowd sequence. The
+// combined strategy must track every frame within 0.025 m and beat ORB-SLAM behaviour (none)
+// at least five times over.
+TEST(DynamicSequences, BonnCrowdCombinedTracksEveryFrameAndBeatsNoRejection) {
+  STILLSLAM_REQUIRE_SHARED(bonn, "data/bonn_crowd_f000-399");
+  STILLSLAM_REQUIRE_SHARED(models, "models/yolox_nano");
+  const TempDir dir;
+  auto run = [&](const std::string& strategy) {
+    const auto out = dir / strategy;
+    const auto result =
+        run_command(cli() + " run --deterministic --dataset " + quoted(bonn.string()) + " --out " +
+                    quoted(out.string()) + " --set Dynamics.strategy=" + strategy);
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    nlohmann::json both;
+    both["stats"] = read_json(out / "stats.json");
+    both["metrics"] = read_json(out / "metrics.json");
+    return both;
+  };
+  const auto combined = run("combined");
+  const auto none = run("none");
+  EXPECT_EQ(combined["stats"]["summary"]["tracked"], 400);
+  EXPECT_EQ(combined["stats"]["summary"]["lost"], 0);
+  const double combined_ate = combined["metrics"]["ate"]["rmse"].get<double>();
+  const double none_ate = none["metrics"]["ate"]["rmse"].get<double>();
+  std::cout << "[ bonn_crowd ] ATE combined " << combined_ate << " m, none " << none_ate << " m\n";
+  EXPECT_LE(combined_ate, 0.025);
+  EXPECT_GE(none_ate, 5.0 * combined_ate);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@ stillslam_add_test(semantics_tests unit
   detector_images_test.cpp
   download_script_test.cpp
   image_transform_test.cpp
+  instance_masks_test.cpp
   model_registry_test.cpp
   nms_test.cpp
   sha256_test.cpp)

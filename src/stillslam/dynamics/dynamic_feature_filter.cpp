@@ -114,7 +114,8 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
       for (std::size_t i = 0; i < n; ++i) {
         bool in_dynamic_box = false;
         for (std::size_t r = 0; r < regions.size(); ++r) {
-          in_dynamic_box = in_dynamic_box || (membership.in_box[r][i] && is_dynamic_class(regions[r]));
+          in_dynamic_box =
+              in_dynamic_box || (membership.in_box[r][i] && is_dynamic_class(regions[r]));
         }
         result.dynamic[i] = membership.in_movable_box[i] &&
                             (outlier[i] || (in_dynamic_box && !evidence.measured(i)));
@@ -143,15 +144,16 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
       result.mobility_threshold = decision.threshold;
       result.filtering_abandoned = decision.abandoned;
       for (std::size_t r = 0; r < regions.size(); ++r) {
-        result.region_moving[r] = !decision.abandoned && regions[r].motion.mobility > decision.threshold;
+        result.region_moving[r] =
+            !decision.abandoned && regions[r].motion.mobility > decision.threshold;
       }
       break;
     }
     case DynamicStrategy::combined: {
       std::vector<double> mobility(n, 0.0);
       for (std::size_t r = 0; r < regions.size(); ++r) {
-        const bool moving =
-            is_dynamic_class(regions[r]) || (is_potential_class(regions[r]) && judge_potential_region(r));
+        const bool moving = is_dynamic_class(regions[r]) ||
+                            (is_potential_class(regions[r]) && judge_potential_region(r));
         result.region_moving[r] = moving;
         for (std::size_t i = 0; moving && i < n; ++i) {
           if (membership.in_mask[r][i]) {

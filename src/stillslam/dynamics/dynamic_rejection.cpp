@@ -54,8 +54,7 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
   } else if (settings_.dynamics.reextract_radius_px > 0) {
     cv::Mat allowed = 255 - moving;
     for (const cv::Point2f& pixel : outcome.dynamic_pixels) {
-      cv::circle(allowed, pixel, settings_.dynamics.reextract_radius_px, cv::Scalar(0),
-                 cv::FILLED);
+      cv::circle(allowed, pixel, settings_.dynamics.reextract_radius_px, cv::Scalar(0), cv::FILLED);
     }
     outcome.kept = extract(allowed);
   } else {

@@ -49,16 +49,18 @@ EpipolarEvidence EpipolarCheck::measure(const cv::Mat& grey, const OrbFeatures& 
   // Which keypoints to follow: every judged one and an evenly strided share of the references.
   std::size_t reference_count = 0;
   for (std::size_t i = 0; i < features.size(); ++i) {
-    reference_count += reference[i] && !judged[i] ? 1 : 0;
+    reference_count += reference[i] ? 1 : 0;
   }
   const std::size_t stride = std::max<std::size_t>(1, reference_count / kMaxReferencePoints);
   std::vector<std::size_t> followed;
+  std::vector<bool> followed_as_reference;
   std::vector<cv::Point2f> current_pixels;
   std::size_t seen_reference = 0;
   for (std::size_t i = 0; i < features.size(); ++i) {
-    const bool as_reference = reference[i] && !judged[i] && (seen_reference++ % stride == 0);
+    const bool as_reference = reference[i] && (seen_reference++ % stride == 0);
     if (judged[i] || as_reference) {
       followed.push_back(i);
+      followed_as_reference.push_back(as_reference);
       current_pixels.push_back(features.keypoints[i].pt);
     }
   }
@@ -86,7 +88,7 @@ EpipolarEvidence EpipolarCheck::measure(const cv::Mat& grey, const OrbFeatures& 
                   static_cast<double>(miss.dot(miss)) <= max_round_trip2 &&
                   camera_.is_inside({previous_pixels[k].x, previous_pixels[k].y});
     const std::size_t i = followed[k];
-    if (reliable[k] && reference[i] && !judged[i]) {
+    if (reliable[k] && followed_as_reference[k]) {
       reference_previous.emplace_back(previous_undistorted[k].x, previous_undistorted[k].y);
       reference_current.emplace_back(features.undistorted[i].x, features.undistorted[i].y);
     }

@@ -33,9 +33,9 @@ MobilityDecision decide_by_mobility(const std::vector<double>& mobility,
 }
 
 bool is_dynamic_frame(const std::vector<double>& mobility, const MobilitySettings& settings) {
-  const auto dynamic =
-      std::count_if(mobility.begin(), mobility.end(),
-                    [&](double m) { return m > settings.dynamic_frame_threshold; });
+  const auto dynamic = std::count_if(mobility.begin(), mobility.end(), [&](double m) {
+    return m > settings.dynamic_frame_threshold;
+  });
   return dynamic > 1;
 }
 

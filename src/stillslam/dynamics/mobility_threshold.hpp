@@ -8,9 +8,9 @@
 namespace stillslam {
 
 struct MobilityDecision {
-  double threshold = 0.0;      // the m_th that was settled on
-  bool abandoned = false;      // m_th reached 1: dynamic filtering given up for this frame
-  std::vector<bool> dynamic;   // eq. 1 per keypoint: m > m_th
+  double threshold = 0.0;     // the m_th that was settled on
+  bool abandoned = false;     // m_th reached 1: dynamic filtering given up for this frame
+  std::vector<bool> dynamic;  // eq. 1 per keypoint: m > m_th
   int static_points = 0;
 };
 

@@ -21,8 +21,8 @@ cv::Mat dynamic_region_mask(const std::vector<SemanticRegion>& regions,
   cv::Mat mask(size, CV_8U, cv::Scalar(0));
   for (std::size_t r = 0; r < regions.size(); ++r) {
     const SemanticRegion& region = regions[r];
-    const bool dynamic = region.motion.category == MotionCategory::dynamic ||
-                         (r < moving.size() && moving[r]);
+    const bool dynamic =
+        region.motion.category == MotionCategory::dynamic || (r < moving.size() && moving[r]);
     const cv::Rect roi = pixel_rect(region.detection.box, size);
     if (!dynamic || roi.empty()) {
       continue;

@@ -10,8 +10,8 @@ namespace stillslam {
 
 OrbFeatures select_features(const OrbFeatures& features, const std::vector<bool>& keep) {
   if (keep.size() != features.size()) {
-    throw Error(fmt::format("select_features: {} flags for {} features", keep.size(),
-                            features.size()));
+    throw Error(
+        fmt::format("select_features: {} flags for {} features", keep.size(), features.size()));
   }
   OrbFeatures kept;
   kept.pyramid = features.pyramid;

@@ -10,6 +10,7 @@ namespace stillslam {
 
 // The features i with keep[i] (keep.size() == features.size(), else stillslam::Error), in their
 // original order, with the grid rebuilt over the same image bounds.
-[[nodiscard]] OrbFeatures select_features(const OrbFeatures& features, const std::vector<bool>& keep);
+[[nodiscard]] OrbFeatures select_features(const OrbFeatures& features,
+                                          const std::vector<bool>& keep);
 
 }  // namespace stillslam

@@ -36,13 +36,14 @@ std::optional<float> dominant_near_depth(const cv::Mat& depth, const cv::Rect& c
   // Smooth over neighbouring bins so a layer split across a bin edge still counts as one.
   std::vector<int> smoothed(bins, 0);
   for (std::size_t b = 0; b < bins; ++b) {
-    smoothed[b] = histogram[b] + (b > 0 ? histogram[b - 1] : 0) + (b + 1 < bins ? histogram[b + 1] : 0);
+    smoothed[b] =
+        histogram[b] + (b > 0 ? histogram[b - 1] : 0) + (b + 1 < bins ? histogram[b + 1] : 0);
   }
   const int highest = *std::max_element(smoothed.begin(), smoothed.end());
   std::size_t peak = 0;
   for (std::size_t b = 0; b < bins; ++b) {
-    const bool is_local_peak =
-        (b == 0 || smoothed[b] >= smoothed[b - 1]) && (b + 1 == bins || smoothed[b] >= smoothed[b + 1]);
+    const bool is_local_peak = (b == 0 || smoothed[b] >= smoothed[b - 1]) &&
+                               (b + 1 == bins || smoothed[b] >= smoothed[b + 1]);
     if (is_local_peak && smoothed[b] >= settings.peak_share * highest) {
       peak = b;
       break;
@@ -59,6 +60,51 @@ std::optional<float> dominant_near_depth(const cv::Mat& depth, const cv::Rect& c
   auto middle = layer.begin() + static_cast<std::ptrdiff_t>(layer.size() / 2);
   std::nth_element(layer.begin(), middle, layer.end());
   return *middle;
+}
+
+// Short runs of pixels without depth that bridge two parts of the object along a row (column),
+// or continue it to the image border: Kinect depth is missing at silhouettes and in the
+// registration margin at the image border, where the colour still shows the object.
+struct ImageBorders {
+  bool before = false;  // the box starts at the image's left (top) edge
+  bool after = false;   // the box ends at the image's right (bottom) edge
+};
+
+void fill_unknown_runs(cv::Mat& mask, const cv::Mat& depth_roi, bool along_rows,
+                       ImageBorders borders) {
+  // Longer runs are background out of the sensor's range, not a dropout.
+  constexpr int kMaxRun = 48;
+  const int lines = along_rows ? mask.rows : mask.cols;
+  const int length = along_rows ? mask.cols : mask.rows;
+  auto at = [&](int line, int k) -> unsigned char& {
+    return along_rows ? mask.at<unsigned char>(line, k) : mask.at<unsigned char>(k, line);
+  };
+  auto unknown = [&](int line, int k) {
+    const float z = along_rows ? depth_roi.at<float>(line, k) : depth_roi.at<float>(k, line);
+    return !(z > 0.0F);
+  };
+  for (int line = 0; line < lines; ++line) {
+    int k = 0;
+    while (k < length) {
+      if (!unknown(line, k) || at(line, k) != 0) {
+        ++k;
+        continue;
+      }
+      const int start = k;
+      while (k < length && unknown(line, k) && at(line, k) == 0) {
+        ++k;
+      }
+      const bool left_object = start > 0 && at(line, start - 1) != 0;
+      const bool right_object = k < length && at(line, k) != 0;
+      const bool left_open = (start == 0 && borders.before) || left_object;
+      const bool right_open = (k == length && borders.after) || right_object;
+      if ((left_object || right_object) && left_open && right_open && k - start <= kMaxRun) {
+        for (int j = start; j < k; ++j) {
+          at(line, j) = 255;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -91,9 +137,13 @@ cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
   if (settings.close_radius_px > 0) {
     const int size = 2 * settings.close_radius_px + 1;
     const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {size, size});
-    cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
+    cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
+                     cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
     cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, kernel);
   }
+  const cv::Mat depth_roi = depth(box);
+  fill_unknown_runs(mask, depth_roi, true, {box.x == 0, box.x + box.width == depth.cols});
+  fill_unknown_runs(mask, depth_roi, false, {box.y == 0, box.y + box.height == depth.rows});
   // The object is what touches the core; other pixels at the same depth (a table edge beside a
   // person) are separate components.
   cv::Mat labels;
@@ -151,7 +201,8 @@ void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& de
     if (detection.has_mask()) {
       segmentation = detection.mask;
     } else if (settings.depth_masks && !depth.empty()) {
-      segmentation = segment_depth_layer(depth, pixel_rect(detection.box, image_size), settings.depth);
+      segmentation =
+          segment_depth_layer(depth, pixel_rect(detection.box, image_size), settings.depth);
     }
     fuse_instance_mask(detection, std::move(segmentation), image_size, settings.fusion);
   }

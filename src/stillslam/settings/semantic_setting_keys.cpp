@@ -108,9 +108,7 @@ SettingKey class_key(std::string_view coco_name) {
               throw SettingValueProblem(error.what());
             }
           },
-          [name](const Settings& s) {
-            return format_class_motion(s.class_policy.lookup(name));
-          }};
+          [name](const Settings& s) { return format_class_motion(s.class_policy.lookup(name)); }};
 }
 
 }  // namespace
@@ -136,13 +134,14 @@ std::vector<SettingKey> semantic_setting_keys() {
   keys.push_back(int_key(
       "Dynamics.minStaticPoints", "static points pose estimation needs before m_th rises, >= 0",
       kNonNegative, [](auto& s) -> auto& { return s.dynamics.mobility.min_static_points; }));
-  keys.push_back(text_key("Semantics.model",
-                          "object detector model (stillslam detect --list-models), default "
-                          "yolox_nano",
-                          [](auto& s) -> auto& { return s.detector.model; }));
-  keys.push_back(real_key("Semantics.nmsThreshold", {}, "per-class NMS IoU, in [0, 1]",
-                          kUnitInterval,
-                          [](auto& s) -> auto& { return s.detector.nms_iou_threshold; }));
+  keys.push_back(text_key(
+      "Semantics.model",
+      "object detector model (stillslam detect --list-models), default "
+      "yolox_nano",
+      [](auto& s) -> auto& { return s.detector.model; }));
+  keys.push_back(real_key(
+      "Semantics.nmsThreshold", {}, "per-class NMS IoU, in [0, 1]", kUnitInterval,
+      [](auto& s) -> auto& { return s.detector.nms_iou_threshold; }));
   keys.push_back(score_threshold_key());
   keys.push_back({"Semantics.modelsDir",
                   {},
@@ -150,9 +149,9 @@ std::vector<SettingKey> semantic_setting_keys() {
                   false,
                   [](Settings& s, const SettingValue& v) { s.detector.models_dir = v.as_string(); },
                   [](const Settings& s) { return s.detector.models_dir.string(); }});
-  keys.push_back(flag_key("Semantics.depthMasks",
-                          "1 = segment box-only detections from depth (default), 0 = boxes",
-                          [](auto& s) -> auto& { return s.masks.depth_masks; }));
+  keys.push_back(flag_key(
+      "Semantics.depthMasks", "1 = segment box-only detections from depth (default), 0 = boxes",
+      [](auto& s) -> auto& { return s.masks.depth_masks; }));
   keys.push_back(real_key(
       "Semantics.maskAreaRatio", {},
       "t_o of eq. 4: a mask covering less of its box than this is replaced by the box, in [0, 1]",

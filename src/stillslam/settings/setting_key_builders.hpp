@@ -24,10 +24,12 @@ struct Rule {
 inline constexpr Rule<double> kAnyReal{[](double) { return true; }, ""};
 inline constexpr Rule<double> kPositive{[](double x) { return x > 0.0; }, "must be > 0"};
 inline constexpr Rule<double> kGreaterThanOne{[](double x) { return x > 1.0; }, "must be > 1"};
-inline constexpr Rule<std::int64_t> kAtLeastOne{[](std::int64_t x) { return x >= 1; }, "must be >= 1"};
-inline constexpr Rule<std::int64_t> kNonNegative{[](std::int64_t x) { return x >= 0; }, "must be >= 0"};
+inline constexpr Rule<std::int64_t> kAtLeastOne{[](std::int64_t x) { return x >= 1; },
+                                                "must be >= 1"};
+inline constexpr Rule<std::int64_t> kNonNegative{[](std::int64_t x) { return x >= 0; },
+                                                 "must be >= 0"};
 inline constexpr Rule<std::int64_t> kPercent{[](std::int64_t x) { return x >= 1 && x <= 100; },
-                                      "must be in 1..100"};
+                                             "must be in 1..100"};
 
 template <typename T>
 inline void check(const Rule<T>& rule, T value) {
@@ -78,7 +80,7 @@ SettingKey int_key(std::string name, std::string help, Rule<std::int64_t> rule, 
 }
 
 inline constexpr Rule<double> kUnitInterval{[](double x) { return x >= 0.0 && x <= 1.0; },
-                                           "must be in [0, 1]"};
+                                            "must be in [0, 1]"};
 
 }  // namespace setting_keys
 

@@ -47,7 +47,8 @@ RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& 
       record.regions = result.rejection->regions;
       record.dynamic_frame = result.rejection->dynamic_frame;
       if (options.ground_truth_masks) {
-        if (const cv::Mat mask = options.ground_truth_masks->load(frame->timestamp); !mask.empty()) {
+        if (const cv::Mat mask = options.ground_truth_masks->load(frame->timestamp);
+            !mask.empty()) {
           record.confusion =
               score_keypoints(mask, result.rejection->rejected, result.rejection->kept);
         }

@@ -42,10 +42,9 @@ class SlamSystem::Impl {
     OrbFeatures features = frame_builder_.extract(image);
     result.stage_times.push_back({"features", clock.elapsed_ms()});
 
-    RejectionOutcome rejection =
-        rejection_.process(image, std::move(features), [&](const cv::Mat& allowed) {
-          return frame_builder_.extract(image, allowed);
-        });
+    RejectionOutcome rejection = rejection_.process(
+        image, std::move(features),
+        [&](const cv::Mat& allowed) { return frame_builder_.extract(image, allowed); });
     Frame frame = frame_builder_.build(next_frame_id_++, image, std::move(rejection.kept));
     result.features = static_cast<int>(frame.size());
     if (settings_.rejection.dynamics.strategy != DynamicStrategy::none) {

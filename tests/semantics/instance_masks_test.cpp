@@ -1,0 +1,117 @@
+// Depth-layer instance masks and the eq. 4 fusion, on a synthetic scene and on the real TUM
+// walking_xyz frame (two people), against the people's masks that dynaug's make_sprites.py cut
+// from the same frame (depth + grabCut + hand-drawn fixups; checked by eye: wxyz_p1 is the
+// standing man, wxyz_p0 the sitting man together with the seat and back of his chair).
+#include "stillslam/semantics/instance_masks.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "stillslam/semantics/object_detector.hpp"
+#include "support/shared_data.hpp"
+
+namespace stillslam {
+namespace {
+
+namespace fs = std::filesystem;
+
+double mask_iou(const cv::Mat& a, const cv::Mat& b) {
+  const int intersection = cv::countNonZero(a & b);
+  const int union_area = cv::countNonZero(a | b);
+  return union_area > 0 ? static_cast<double>(intersection) / union_area : 0.0;
+}
+
+cv::Mat full_image_mask(const Detection& detection, cv::Size size) {
+  cv::Mat mask(size, CV_8U, cv::Scalar(0));
+  if (detection.has_mask()) {
+    mask(detection.mask_roi).setTo(255, detection.mask);
+  } else {
+    mask(pixel_rect(detection.box, size)).setTo(255);
+  }
+  return mask;
+}
+
+TEST(DepthLayerMask, SeparatesAPersonFromTheWallBehindHim) {
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(4.0F));  // wall
+  cv::Mat truth(480, 640, CV_8U, cv::Scalar(0));
+  cv::ellipse(truth, {320, 260}, {60, 170}, 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  depth.setTo(2.0F, truth);                     // the person, 2 m away
+  depth(cv::Rect(300, 200, 4, 4)).setTo(0.0F);  // a hole in his depth
+  Detection person;
+  person.class_name = "person";
+  person.box = cv::Rect2f(250, 80, 140, 360);
+  std::vector<Detection> detections{person};
+  attach_instance_masks(detections, depth, depth.size(), InstanceMaskSettings{});
+  ASSERT_TRUE(detections[0].has_mask());
+  EXPECT_GT(mask_iou(full_image_mask(detections[0], depth.size()), truth), 0.97);
+}
+
+TEST(MaskFusion, KeepsTheBoxWhenTheSegmentationCoversTooLittleOfIt) {
+  Detection detection;
+  detection.box = cv::Rect2f(0, 0, 100, 100);
+  cv::Mat small(100, 100, CV_8U, cv::Scalar(0));
+  small(cv::Rect(0, 0, 40, 50)).setTo(255);  // s_o = 0.2 <= t_o = 0.25: the box
+  fuse_instance_mask(detection, small, {640, 480}, MaskFusionSettings{});
+  EXPECT_FALSE(detection.has_mask());
+  EXPECT_EQ(mask_area(detection), 10000);
+  cv::Mat large(100, 100, CV_8U, cv::Scalar(0));
+  large(cv::Rect(0, 0, 60, 50)).setTo(255);  // s_o = 0.3 > 0.25: the segmentation
+  fuse_instance_mask(detection, large, {640, 480}, MaskFusionSettings{});
+  EXPECT_TRUE(detection.has_mask());
+  EXPECT_EQ(mask_area(detection), 3000);
+}
+
+TEST(DepthLayerMask, MatchesTheHandCheckedMasksOfBothPeopleInWalkingXyz) {
+  STILLSLAM_REQUIRE_SHARED(frame, "data/tum/rgbd_dataset_freiburg3_walking_xyz_1frame");
+  STILLSLAM_REQUIRE_SHARED(sprites, "data/sprites");
+  STILLSLAM_REQUIRE_SHARED(models, "models/yolox_nano");
+  const cv::Mat colour = cv::imread((frame / "rgb" / "1341846313.592026.png").string());
+  const cv::Mat raw_depth =
+      cv::imread((frame / "depth" / "1341846313.592088.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(colour.empty());
+  ASSERT_FALSE(raw_depth.empty());
+  cv::Mat depth;
+  raw_depth.convertTo(depth, CV_32F, 1.0 / 5000.0);
+
+  const auto detector =
+      make_detector(DetectorSettings{.models_dir = test::shared_dir() / "models"});
+  std::vector<Detection> people;
+  for (Detection& detection : detector->detect(colour)) {
+    if (detection.class_name == "person") {
+      people.push_back(std::move(detection));
+    }
+  }
+  attach_instance_masks(people, depth, colour.size(), InstanceMaskSettings{});
+
+  for (const char* name : {"wxyz_p0", "wxyz_p1"}) {
+    std::ifstream sidecar(sprites / (std::string(name) + ".json"));
+    const auto meta = nlohmann::json::parse(sidecar);
+    const cv::Mat sprite =
+        cv::imread((sprites / (std::string(name) + ".png")).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(sprite.channels(), 4) << name;
+    cv::Mat alpha;
+    cv::extractChannel(sprite, alpha, 3);
+    cv::Mat truth(colour.size(), CV_8U, cv::Scalar(0));
+    const int x0 = meta["crop_xyxy"][0];
+    const int y0 = meta["crop_xyxy"][1];
+    truth(cv::Rect(x0, y0, alpha.cols, alpha.rows)).setTo(255, alpha >= 128);
+
+    double best = 0.0;
+    for (const Detection& person : people) {
+      best = std::max(best, mask_iou(full_image_mask(person, colour.size()), truth));
+    }
+    std::cout << "[ mask IoU ] " << name << ": " << best << "\n";
+    // wxyz_p0's reference also holds the seat and back of his chair, which a person mask
+    // rightly leaves out (measured 0.79 against it); the standing man's reference is his alone.
+    EXPECT_GE(best, std::string(name) == "wxyz_p0" ? 0.75 : 0.8) << name;
+  }
+}
+
+}  // namespace
+}  // namespace stillslam
