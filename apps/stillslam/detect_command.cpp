@@ -116,12 +116,8 @@ void run_detect(DetectArguments arguments) {
       throw Error(path, "cannot read this image");
     }
     const std::vector<Detection> detections = detector->detect(image);
-    std::vector<unsigned char> png;
-    if (!cv::imencode(".png", draw_detections(image, detections), png)) {
-      throw Error(path, "cannot encode the annotated image as PNG");
-    }
-    write_file_atomically(arguments.output_dir / annotated_name(path, stem_counts),
-                          std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    write_png_atomically(arguments.output_dir / annotated_name(path, stem_counts),
+                         draw_detections(image, detections));
     nlohmann::ordered_json entry = {{"image", path.filename().string()},
                                     {"detections", nlohmann::ordered_json::array()}};
     for (const Detection& detection : detections) {

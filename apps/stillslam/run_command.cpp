@@ -24,6 +24,7 @@ struct RunArguments {
   double playback_rate = 0.0;
   std::string tracker;
   std::vector<std::string> overrides;
+  std::filesystem::path draw_dynamics;
 };
 
 std::filesystem::path resolve_settings_file(const RunArguments& args) {
@@ -74,6 +75,10 @@ void execute(const RunArguments& args) {
   // A sequence with ground-truth dynamic masks (dynaug's masks.txt) gets its keypoint
   // rejection scored in stats.json.
   options.ground_truth_masks = GroundTruthMasks::find(args.dataset);
+  if (!args.draw_dynamics.empty()) {
+    std::filesystem::create_directories(args.draw_dynamics);
+    options.rejection_pictures = args.draw_dynamics;
+  }
 
   RunOutput output;
   {
@@ -122,6 +127,9 @@ void add_run_command(CLI::App& app) {
                   "slam (default) or rgbd-odometry (the dense odometry baseline)");
   run->add_option("--set", args->overrides,
                   "override a settings key, e.g. --set ORBextractor.nFeatures=1500");
+  run->add_option("--draw-dynamics", args->draw_dynamics,
+                  "write a PNG per frame to this folder: kept keypoints green, rejected red, "
+                  "ground-truth moving objects outlined (when the sequence has masks.txt)");
   playback->excludes(run->get_option("--deterministic"));
   run->callback([args] { execute(*args); });
 }

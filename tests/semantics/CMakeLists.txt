@@ -1,6 +1,7 @@
 stillslam_add_test(semantics_tests unit
   class_policy_test.cpp
   decoders_test.cpp
+  detection_provider_test.cpp
   detect_command_test.cpp
   detector_images_test.cpp
   download_script_test.cpp

@@ -87,7 +87,13 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
   for (std::size_t i = 0; uses_epipolar && i < n; ++i) {
     if (evidence.measured(i)) {
       ++result.epipolar_measured;
-      outlier[i] = evidence.distance[i] > epsilon;
+      // A keypoint found at pyramid level l is located to about scale^l pixels (ORB-SLAM's
+      // per-level sigma), so ε is measured in its level's pixels.
+      const int octave = features.keypoints[i].octave;
+      const double level_scale = octave > 0 && octave < features.pyramid.levels()
+                                     ? features.pyramid.scales()[octave]
+                                     : 1.0;
+      outlier[i] = evidence.distance[i] > epsilon * level_scale;
       result.epipolar_outliers += outlier[i] ? 1 : 0;
     }
   }

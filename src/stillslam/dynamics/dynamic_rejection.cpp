@@ -9,11 +9,11 @@
 namespace stillslam {
 
 DynamicRejection::DynamicRejection(DynamicRejectionSettings settings, PinholeCamera camera,
-                                   std::unique_ptr<ObjectDetector> detector)
+                                   std::unique_ptr<DetectionProvider> detections)
     : settings_(std::move(settings)),
-      detector_(std::move(detector)),
+      detections_(std::move(detections)),
       filter_(settings_.dynamics, std::move(camera)) {
-  if (detector_ == nullptr && settings_.dynamics.strategy != DynamicStrategy::none) {
+  if (detections_ == nullptr && settings_.dynamics.strategy != DynamicStrategy::none) {
     throw Error("dynamic strategy '" + std::string(to_string(settings_.dynamics.strategy)) +
                 "' needs an object detector");
   }
@@ -27,8 +27,11 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
     return outcome;
   }
   Stopwatch clock;
-  std::vector<Detection> detections = detector_->detect(image.colour);
+  FrameDetections found = detections_->detections_for(image.colour, image.timestamp);
+  std::vector<Detection> detections = std::move(found.detections);
   outcome.detection_ms = clock.elapsed_ms();
+  outcome.detector_ms = found.detect_ms;
+  outcome.detections_own_frame = found.own_frame;
 
   clock.restart();
   attach_instance_masks(detections, image.depth, image.grey.size(), settings_.masks);

@@ -14,6 +14,7 @@
 #include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/map/frame.hpp"
 #include "stillslam/semantics/class_policy.hpp"
+#include "stillslam/semantics/detection_provider.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/semantics/object_detector.hpp"
 
@@ -32,15 +33,17 @@ struct RejectionOutcome {
   std::vector<SemanticRegion> regions;
   DynamicClassification classification;
   FrameSemantics semantics;
-  double detection_ms = 0.0;
+  double detection_ms = 0.0;  // what tracking spent on detection (inline: the network)
+  double detector_ms = 0.0;   // the network's time on the frame it saw (0 when carried forward)
+  bool detections_own_frame = true;
   double dynamics_ms = 0.0;
 };
 
 class DynamicRejection {
  public:
-  // `detector` may be null only with strategy none.
+  // `detections` may be null only with strategy none.
   DynamicRejection(DynamicRejectionSettings settings, PinholeCamera camera,
-                   std::unique_ptr<ObjectDetector> detector);
+                   std::unique_ptr<DetectionProvider> detections);
 
   // Extracts features from the frame's grey image; 0 in the mask = no keypoint there.
   using FeatureExtraction = std::function<OrbFeatures(const cv::Mat& mask)>;
@@ -55,7 +58,7 @@ class DynamicRejection {
 
  private:
   DynamicRejectionSettings settings_;
-  std::unique_ptr<ObjectDetector> detector_;
+  std::unique_ptr<DetectionProvider> detections_;
   DynamicFeatureFilter filter_;
 };
 

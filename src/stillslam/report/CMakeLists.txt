@@ -1,1 +1,1 @@
-target_sources(stillslam PRIVATE svg_plot.cpp run_report.cpp)
+target_sources(stillslam PRIVATE svg_plot.cpp run_report.cpp keypoint_overlay.cpp)

@@ -4,6 +4,7 @@ target_sources(stillslam PRIVATE
   decoders.cpp
   detection.cpp
   detection_drawing.cpp
+  detection_provider.cpp
   image_transform.cpp
   instance_masks.cpp
   model_registry.cpp

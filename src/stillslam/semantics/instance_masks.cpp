@@ -1,6 +1,7 @@
 #include "stillslam/semantics/instance_masks.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -65,6 +66,38 @@ std::optional<float> dominant_near_depth(const cv::Mat& depth, const cv::Rect& c
 // Short runs of pixels without depth that bridge two parts of the object along a row (column),
 // or continue it to the image border: Kinect depth is missing at silhouettes and in the
 // registration margin at the image border, where the colour still shows the object.
+// The object's depth as a ramp along the image rows, z(v) = a + b v, fitted by least squares
+// to the core pixels of its layer: an upright object seen from above or below is nearer at one
+// end (a standing person's feet are nearer a downward-looking camera than the head).
+struct DepthRamp {
+  double a = 0.0;
+  double b = 0.0;
+  [[nodiscard]] double at(int v) const { return a + b * v; }
+};
+
+DepthRamp fit_depth_ramp(const cv::Mat& depth_roi, const cv::Rect& core, float layer, float low,
+                         float high) {
+  double n = 0.0, sv = 0.0, sz = 0.0, svv = 0.0, svz = 0.0;
+  for (int v = core.y; v < core.y + core.height; ++v) {
+    const float* row = depth_roi.ptr<float>(v);
+    for (int u = core.x; u < core.x + core.width; ++u) {
+      if (row[u] >= low && row[u] <= high) {
+        n += 1.0;
+        sv += v;
+        sz += row[u];
+        svv += static_cast<double>(v) * v;
+        svz += v * static_cast<double>(row[u]);
+      }
+    }
+  }
+  const double denominator = n * svv - sv * sv;
+  if (n < 10.0 || std::abs(denominator) < 1e-9) {
+    return {layer, 0.0};
+  }
+  const double b = (n * svz - sv * sz) / denominator;
+  return {(sz - b * sv) / n, b};
+}
+
 struct ImageBorders {
   bool before = false;  // the box starts at the image's left (top) edge
   bool after = false;   // the box ends at the image's right (bottom) edge
@@ -125,13 +158,17 @@ cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
   }
   const auto low = static_cast<float>(*layer - settings.front_m);
   const auto high = static_cast<float>(*layer + settings.back_m);
+  const cv::Rect local_core = core - box.tl();
+  const DepthRamp ramp = fit_depth_ramp(depth(box), local_core, *layer, low, high);
   cv::Mat mask(box.size(), CV_8U, cv::Scalar(0));
   for (int v = 0; v < box.height; ++v) {
     const float* row = depth.ptr<float>(box.y + v);
     auto* out = mask.ptr<unsigned char>(v);
+    const double centre = ramp.at(v);
     for (int u = 0; u < box.width; ++u) {
-      const float z = row[box.x + u];
-      out[u] = (z >= low && z <= high) ? 255 : 0;
+      const double z = row[box.x + u];
+      out[u] =
+          (z > 0.0 && z >= centre - settings.front_m && z <= centre + settings.back_m) ? 255 : 0;
     }
   }
   if (settings.close_radius_px > 0) {
@@ -152,7 +189,6 @@ cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
     return {};
   }
   std::vector<int> core_hits(static_cast<std::size_t>(count), 0);
-  const cv::Rect local_core = core - box.tl();
   for (int v = local_core.y; v < local_core.y + local_core.height; ++v) {
     const int* row = labels.ptr<int>(v);
     for (int u = local_core.x; u < local_core.x + local_core.width; ++u) {

@@ -23,6 +23,8 @@ struct DepthMaskSettings {
   // person is about half a metre deep, arms reaching forward included).
   double front_m = 0.4;
   double back_m = 0.4;
+  // (Around a ramp z(v) fitted along the rows: a person seen from above spans more depth than
+  // their own thickness, the feet nearer than the head.)
   int min_core_pixels = 30;  // fewer valid core depths: no mask (eq. 4 then keeps the box)
   int close_radius_px = 4;   // closes depth holes inside the silhouette (Kinect edge dropouts)
 };

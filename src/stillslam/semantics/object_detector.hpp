@@ -29,6 +29,9 @@ struct DetectorSettings {
   float mask_threshold = 0.5f;             // Semantics.maskThreshold: YOLO-seg mask probability
   int max_detections = 100;                // per image, highest scores kept
   bool verify_checksums = true;            // sha256 of registry files before loading
+  // Semantics.waitBudgetMs: in real-time mode, how long tracking waits for its own frame's
+  // detections before it takes the newest earlier ones carried forward.
+  double wait_budget_ms = 15.0;
 };
 
 class ObjectDetector {

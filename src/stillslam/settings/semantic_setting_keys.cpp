@@ -14,6 +14,7 @@ using namespace setting_keys;  // NOLINT(google-build-using-namespace): the tabl
 
 constexpr Rule<double> kOpenUnitInterval{[](double x) { return x > 0.0 && x < 1.0; },
                                          "must be in (0, 1)"};
+constexpr Rule<double> kNonNegativeReal{[](double x) { return x >= 0.0; }, "must be >= 0"};
 constexpr Rule<double> kSigmoidRange{[](double x) { return x >= 0.5 && x < 1.0; },
                                      "must be in [0.5, 1): eq. 4 gives T > 0.5"};
 
@@ -143,6 +144,11 @@ std::vector<SettingKey> semantic_setting_keys() {
       "Semantics.nmsThreshold", {}, "per-class NMS IoU, in [0, 1]", kUnitInterval,
       [](auto& s) -> auto& { return s.detector.nms_iou_threshold; }));
   keys.push_back(score_threshold_key());
+  keys.push_back(real_key(
+      "Semantics.waitBudgetMs", {},
+      "real-time mode: how long tracking waits for its frame's detections (ms), >= 0; then "
+      "the newest earlier ones are carried forward",
+      kNonNegativeReal, [](auto& s) -> auto& { return s.detector.wait_budget_ms; }));
   keys.push_back({"Semantics.modelsDir",
                   {},
                   "folder with the model files; empty = $STILLSLAM_MODELS_DIR or the defaults",

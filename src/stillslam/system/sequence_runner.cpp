@@ -2,7 +2,11 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
+#include "stillslam/report/keypoint_overlay.hpp"
 #include "stillslam/system/frame_source.hpp"
+#include "stillslam/util/atomic_file.hpp"
 #include "stillslam/util/stopwatch.hpp"
 
 namespace stillslam {
@@ -46,12 +50,16 @@ RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& 
       record.rejected_keypoints = static_cast<int>(result.rejection->rejected.size());
       record.regions = result.rejection->regions;
       record.dynamic_frame = result.rejection->dynamic_frame;
-      if (options.ground_truth_masks) {
-        if (const cv::Mat mask = options.ground_truth_masks->load(frame->timestamp);
-            !mask.empty()) {
-          record.confusion =
-              score_keypoints(mask, result.rejection->rejected, result.rejection->kept);
-        }
+      const cv::Mat mask = options.ground_truth_masks
+                               ? options.ground_truth_masks->load(frame->timestamp)
+                               : cv::Mat();
+      if (!mask.empty()) {
+        record.confusion =
+            score_keypoints(mask, result.rejection->rejected, result.rejection->kept);
+      }
+      if (!options.rejection_pictures.empty()) {
+        write_png_atomically(options.rejection_pictures / fmt::format("{:06d}.png", frame->index),
+                             draw_keypoint_rejection(frame->colour, *result.rejection, mask));
       }
     }
     output.statistics.add(std::move(record));

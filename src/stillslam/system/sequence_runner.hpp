@@ -1,6 +1,7 @@
 #pragma once
 // Follows every frame from the dataset through the tracker: frame source -> tracker -> records.
 #include <cstddef>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
@@ -18,6 +19,8 @@ struct RunOptions {
   std::size_t prefetch_frames = 4;        // sequential mode only
   // Scores the tracker's dynamic-keypoint rejection per frame when given.
   std::optional<GroundTruthMasks> ground_truth_masks;
+  // When set, a PNG per frame of the kept and rejected keypoints goes here.
+  std::filesystem::path rejection_pictures;
 };
 
 struct RunOutput {

@@ -8,6 +8,23 @@
 
 namespace stillslam {
 
+namespace {
+
+// Deterministic mode detects inline; real-time mode on the detection thread.
+std::unique_ptr<DetectionProvider> make_detection_provider(std::unique_ptr<ObjectDetector> detector,
+                                                           const SlamSettings& settings) {
+  if (detector == nullptr) {
+    return nullptr;
+  }
+  if (settings.deterministic) {
+    return std::make_unique<InlineDetection>(std::move(detector));
+  }
+  return std::make_unique<ThreadedDetection>(std::move(detector),
+                                             settings.rejection.detector.wait_budget_ms);
+}
+
+}  // namespace
+
 class SlamSystem::Impl {
  public:
   Impl(std::shared_ptr<const CameraRig> rig, std::shared_ptr<const Vocabulary> vocabulary,
@@ -16,7 +33,8 @@ class SlamSystem::Impl {
         vocabulary_(std::move(vocabulary)),
         database_(vocabulary_->word_count()),
         frame_builder_(rig, settings_.orb, settings_.tracking.depth),
-        rejection_(settings_.rejection, rig->camera, std::move(detector)),
+        rejection_(settings_.rejection, rig->camera,
+                   make_detection_provider(std::move(detector), settings_)),
         mapper_(map_, database_, settings_.mapping),
         loop_closer_(map_, database_, settings_.loop) {
     // Loop closing follows local mapping on the same thread, so mapping is paused while a
@@ -49,6 +67,10 @@ class SlamSystem::Impl {
     result.features = static_cast<int>(frame.size());
     if (settings_.rejection.dynamics.strategy != DynamicStrategy::none) {
       result.stage_times.push_back({"detection", rejection.detection_ms});
+      if (!settings_.deterministic && rejection.detections_own_frame) {
+        // The network's time, on the frames whose own detections tracking used.
+        result.stage_times.push_back({"detector", rejection.detector_ms});
+      }
       result.stage_times.push_back({"dynamics", rejection.dynamics_ms});
       KeypointRejection report;
       report.rejected = std::move(rejection.dynamic_pixels);

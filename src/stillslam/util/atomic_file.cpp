@@ -1,5 +1,9 @@
 #include "stillslam/util/atomic_file.hpp"
 
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
 #include <fstream>
 #include <random>
 #include <system_error>
@@ -59,6 +63,15 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   write_file_atomically(path, [content](std::ostream& out) {
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
   });
+}
+
+void write_png_atomically(const std::filesystem::path& path, const cv::Mat& image) {
+  std::vector<unsigned char> png;
+  if (image.empty() || !cv::imencode(".png", image, png)) {
+    throw Error(path, "cannot encode the image as PNG");
+  }
+  write_file_atomically(path,
+                        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace stillslam

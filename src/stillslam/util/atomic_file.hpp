@@ -5,6 +5,8 @@
 #include <ostream>
 #include <string_view>
 
+#include <opencv2/core.hpp>
+
 namespace stillslam {
 
 // Writes `content` to a temporary file beside `path`, flushes it, then renames it over `path`.
@@ -14,5 +16,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 // Streams into the temporary file through `writer`, then renames as above.
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& writer);
+
+// Encodes `image` as PNG and writes it atomically; throws Error naming `path` on failure.
+void write_png_atomically(const std::filesystem::path& path, const cv::Mat& image);
 
 }  // namespace stillslam

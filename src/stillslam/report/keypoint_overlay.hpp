@@ -1,0 +1,14 @@
+#pragma once
+// A picture of what dynamic-feature rejection did with one frame: kept keypoints green,
+// rejected ones red, and the outline of the ground-truth moving objects when there are any.
+#include <opencv2/core.hpp>
+
+#include "stillslam/system/rgbd_tracker.hpp"
+
+namespace stillslam {
+
+[[nodiscard]] cv::Mat draw_keypoint_rejection(const cv::Mat& colour,
+                                              const KeypointRejection& rejection,
+                                              const cv::Mat& ground_truth_mask = {});
+
+}  // namespace stillslam
