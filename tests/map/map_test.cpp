@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "stillslam/map/map.hpp"
+#include "stillslam/mapping/landmark_culling.hpp"
 
 namespace stillslam {
 namespace {
@@ -127,6 +128,31 @@ TEST(MapTest, OriginCannotBeCulled) {
   auto chain = make_chain(25, 18);
   chain->a->set_bad();
   EXPECT_FALSE(chain->a->is_bad());
+}
+
+}  // namespace
+}  // namespace stillslam
+
+namespace stillslam {
+namespace {
+
+TEST(MovedLandmarks, AreCulledAfterConsecutiveRejectionsAndForgivenByAnInlier) {
+  auto chain = make_chain(20, 20);
+  MapPoint* moved = chain->b->landmark(0);
+  MapPoint* forgiven = chain->b->landmark(1);
+  MapPoint* still = chain->b->landmark(2);
+  for (int frame = 0; frame < 3; ++frame) {
+    moved->record_pose_check(false);
+    forgiven->record_pose_check(frame == 2);  // rejected twice, then accepted
+    still->record_pose_check(true);
+  }
+  forgiven->record_pose_check(false);
+  MappingSettings settings;
+  settings.moved_after_rejections = 3;
+  EXPECT_EQ(cull_moved_landmarks(chain->map, *chain->b, settings), 1);
+  EXPECT_TRUE(moved->is_bad());
+  EXPECT_FALSE(forgiven->is_bad());
+  EXPECT_FALSE(still->is_bad());
 }
 
 }  // namespace

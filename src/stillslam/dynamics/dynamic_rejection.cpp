@@ -54,7 +54,9 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
   }
   if (outcome.dynamic_pixels.empty()) {
     outcome.kept = std::move(features);
-  } else if (settings_.dynamics.reextract_radius_px > 0) {
+  } else if (settings_.dynamics.reextract_radius_px > 0 &&
+             static_cast<double>(outcome.dynamic_pixels.size()) >=
+                 settings_.dynamics.reextract_min_share * static_cast<double>(dynamic.size())) {
     cv::Mat allowed = 255 - moving;
     for (const cv::Point2f& pixel : outcome.dynamic_pixels) {
       cv::circle(allowed, pixel, settings_.dynamics.reextract_radius_px, cv::Scalar(0), cv::FILLED);

@@ -64,6 +64,9 @@ struct DynamicsSettings {
   // disc of this radius around every other rejected keypoint), so the frame spends its whole
   // feature budget on the still scene; 0 keeps the first extraction's survivors only.
   int reextract_radius_px = 8;
+  // ... but only when at least this share of the keypoints was rejected: below it the
+  // survivors are enough and a second extraction would only cost time.
+  double reextract_min_share = 0.1;
   EpipolarCheckSettings epipolar;
   RegionStateSettings region_state;
   MobilitySettings mobility;

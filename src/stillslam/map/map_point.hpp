@@ -61,6 +61,19 @@ class MapPoint {
   void increase_visible(int n = 1) { visible_.fetch_add(n, std::memory_order_relaxed); }
   void increase_found(int n = 1) { found_.fetch_add(n, std::memory_order_relaxed); }
   [[nodiscard]] double found_ratio() const;
+  // Whether tracking's pose optimisation accepted this landmark's match in a frame. A landmark
+  // rejected frame after frame no longer agrees with the still scene: it has moved (a pushed
+  // chair) and local mapping culls it.
+  void record_pose_check(bool inlier) {
+    if (inlier) {
+      consecutive_rejections_.store(0, std::memory_order_relaxed);
+    } else {
+      consecutive_rejections_.fetch_add(1, std::memory_order_relaxed);
+    }
+  }
+  [[nodiscard]] int consecutive_rejections() const {
+    return consecutive_rejections_.load(std::memory_order_relaxed);
+  }
 
   // --- life cycle ------------------------------------------------------------------------------
   [[nodiscard]] bool is_bad() const { return bad_; }
@@ -93,6 +106,7 @@ class MapPoint {
   double max_distance_ = 0.0;
   std::atomic<int> visible_{1};
   std::atomic<int> found_{1};
+  std::atomic<int> consecutive_rejections_{0};
   bool bad_ = false;
   MapPoint* replaced_by_ = nullptr;
 };

@@ -2,6 +2,26 @@
 
 namespace stillslam {
 
+int cull_moved_landmarks(Map& map, KeyFrame& keyframe, const MappingSettings& settings) {
+  if (settings.moved_after_rejections <= 0) {
+    return 0;
+  }
+  std::vector<KeyFrame*> window = keyframe.covisibles();
+  window.push_back(&keyframe);
+  int culled = 0;
+  for (KeyFrame* member : window) {
+    for (MapPoint* point : member->landmarks()) {
+      if (point != nullptr && !point->is_bad() &&
+          point->consecutive_rejections() >= settings.moved_after_rejections) {
+        point->set_bad();
+        map.erase_point(point);
+        ++culled;
+      }
+    }
+  }
+  return culled;
+}
+
 int RecentLandmarks::cull(Map& map, std::uint64_t current_keyframe_id,
                           const MappingSettings& settings) {
   int culled = 0;

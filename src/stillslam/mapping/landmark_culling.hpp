@@ -10,6 +10,10 @@
 
 namespace stillslam {
 
+// Culls the landmarks of `keyframe`'s local window (it and its covisibles) that tracking
+// rejected in settings.moved_after_rejections consecutive frames. Caller holds the write lock.
+int cull_moved_landmarks(Map& map, KeyFrame& keyframe, const MappingSettings& settings);
+
 class RecentLandmarks {
  public:
   void add(MapPoint* point) { points_.push_back(point); }

@@ -35,7 +35,8 @@ MappingReport LocalMapper::process(KeyFrame& keyframe, const std::function<bool(
     for (MapPoint* point : integrate_keyframe(keyframe)) {
       recent_.add(point);
     }
-    report.culled_landmarks = recent_.cull(map_, keyframe.id(), settings_);
+    report.culled_landmarks = recent_.cull(map_, keyframe.id(), settings_) +
+                              cull_moved_landmarks(map_, keyframe, settings_);
     for (MapPoint* point :
          triangulate_new_landmarks(map_, keyframe, triangulation_matcher_, settings_)) {
       recent_.add(point);

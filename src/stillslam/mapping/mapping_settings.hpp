@@ -9,6 +9,9 @@ struct MappingSettings {
   // Recent-landmark culling: a new landmark must be found in at least this fraction of the
   // frames that should have seen it, and by min_observations keyframes within 2 keyframes.
   double min_found_ratio = 0.25;
+  // A landmark whose match tracking rejected in this many consecutive frames has moved and is
+  // culled however old it is (dynamic scenes: the map keeps only what stays still).
+  int moved_after_rejections = 3;
   int min_observations = 3;           // RGB-D/stereo: 3 (monocular: 2)
   int triangulation_neighbours = 10;  // best covisibles to triangulate against (mono: 20)
   solve::TriangulationSettings triangulation;

@@ -256,6 +256,9 @@ TrackingOutcome Tracker::track(Frame frame) {
       maybe_insert_keyframe(frame, outcome);
     }
     for (std::size_t i = 0; i < frame.size(); ++i) {
+      if (frame.landmarks[i] != nullptr) {
+        frame.landmarks[i]->record_pose_check(!frame.outliers[i]);
+      }
       if (frame.outliers[i]) {
         frame.landmarks[i] = nullptr;
         frame.outliers[i] = false;
