@@ -72,6 +72,11 @@ void add_synth_command(CLI::App& app) {
   command->add_option("--fps", options->settings.fps, "Frame rate (Hz)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command
+      ->add_option("--loop-revisit", options->settings.loop_revisit,
+                   "loop: fraction of a revolution retraced after the start (0..1)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   command->add_option("--width", options->width, "Image width (intrinsics scale with it)");
   command->add_option("--height", options->height, "Image height (intrinsics scale with it)");
   command->add_flag("--depth-noise", options->settings.depth_noise.enabled,

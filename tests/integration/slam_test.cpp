@@ -1,6 +1,6 @@
 // The SLAM system end to end through the CLI on synthetic sequences: accuracy on a static room,
-// recovery from a blackout by relocalisation, bit-for-bit determinism; and on the real Bonn
-// crowd sequence, dynamic-feature rejection against none.
+// recovery from a blackout by relocalisation, bit-for-bit determinism, loop closing on a room
+// gone round; and on the real Bonn crowd sequence, dynamic-feature rejection against none.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -101,6 +101,30 @@ TEST_F(SlamSequences, RelocalisesAfterThirtyBlackFrames) {
     EXPECT_EQ(frames[i]["state"], "ok") << "frame " << i;
   }
   EXPECT_LE(result["metrics"]["ate"]["rmse"].get<double>(), 0.005);
+}
+
+// Issue 3, loop closing: the camera goes round the room one and a half times, so its revisit of
+// the start spans the three consecutive keyframes that ORB-SLAM2's consistency check wants (a
+// sequence ending where it began gives one or two). The loop must be closed, and closing it
+// must lower the ATE of the same run with loop closing off.
+TEST_F(SlamSequences, RevisitedStartClosesALoopAndLowersTheAte) {
+  const auto dataset = path("loop");
+  const auto made = run_command(cli() +
+                                " synth --quiet --scenario loop --frames 360 --loop-revisit 0.5 "
+                                "--seed 3 --out " +
+                                quoted(dataset.string()));
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  // The room has no people: object detection would only cost time.
+  const auto closing = run(dataset, "loop-on", "--set Dynamics.strategy=none");
+  const auto open = run(dataset, "loop-off", "--set Dynamics.strategy=none --set Loop.enabled=0");
+  EXPECT_EQ(closing["stats"]["summary"]["lost"], 0);
+  EXPECT_GE(closing["stats"]["summary"]["tracker"]["loops_closed"].get<double>(), 1.0);
+  EXPECT_EQ(open["stats"]["summary"]["tracker"]["loops_closed"].get<double>(), 0.0);
+  const double closed_ate = closing["metrics"]["ate"]["rmse"].get<double>();
+  const double open_ate = open["metrics"]["ate"]["rmse"].get<double>();
+  std::cout << "[ loop ] ATE with loop closing " << closed_ate << " m, without " << open_ate
+            << " m\n";
+  EXPECT_LT(closed_ate, open_ate);
 }
 
 // Issue "dynamic feature rejection": real people walking through the Bonn crowd sequence. The

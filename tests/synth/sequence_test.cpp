@@ -291,6 +291,47 @@ TEST(LoopScenario, EndRevisitsTheStartAfterGoingAroundTheRoom) {
   }
 }
 
+TEST(LoopScenario, RevisitGoesRoundAgainOverTheStart) {
+  SynthSettings again;
+  again.scenario = SynthScenario::loop;
+  again.frames = 360;
+  again.loop_revisit = 0.5;
+  again.texel_size = 0.05;  // the path does not depend on the textures
+  const Scene scene = Scene::build(again.with_image_size(16, 12));
+  const CameraPath revisiting(again, scene.layout());
+  // The frames make one and a half revolutions: the last third retraces the first.
+  const double revolution = again.duration() / 1.5;
+  for (double time = 0.0; time < 0.5 * revolution; time += 0.25) {
+    const SE3 start = revisiting.pose_at(time);
+    const SE3 revisit = revisiting.pose_at(time + revolution);
+    const SE3 difference = start.inverse() * revisit;
+    // Only the per-revolution drift (0.1 m, 0.1 rad) and the tremor separate the two passes.
+    EXPECT_LT(difference.translation().norm(), 0.15) << "time " << time;
+    EXPECT_LT(difference.rotation_angle() * kRadToDeg, 10.0) << "time " << time;
+    EXPECT_GT(difference.translation().norm() + difference.rotation_angle(), 0.005)
+        << "the second pass is not an exact copy: a loop closer has a real correction to make";
+  }
+  // The revolution is shorter, the room the same: half of one in, the camera looks back.
+  const SE3 half_way = revisiting.pose_at(0.5 * revolution);
+  EXPECT_GT((revisiting.pose_at(0.0).inverse() * half_way).rotation_angle() * kRadToDeg, 120.0);
+  // The longest revisit, a second revolution with twice the drift, still keeps clear of every
+  // surface as the plain loop does.
+  for (const std::uint64_t seed : {1U, 2U, 3U, 4U}) {
+    SynthSettings twice = again;
+    twice.seed = seed;
+    twice.loop_revisit = 1.0;
+    const Scene room = Scene::build(twice.with_image_size(16, 12));
+    const CameraPath path(twice, room.layout());
+    double worst_clearance = 1e9;
+    for (int frame = 0; frame < twice.frames; ++frame) {
+      const double time = frame / twice.fps;
+      worst_clearance =
+          std::min(worst_clearance, room.clearance(path.pose_at(time).translation(), time));
+    }
+    EXPECT_GE(worst_clearance, 0.45) << "seed " << seed;
+  }
+}
+
 TEST(DepthNoise, IsKinectLikeAndOffByDefault) {
   SynthSettings settings = small_settings(SynthScenario::static_scene, 50, 3, 160, 120);
   settings.texel_size = 0.006;  // coarser textures build faster; depth is unaffected

@@ -28,6 +28,7 @@ TEST(SynthSettings, DefaultsAreTumFr1LikeAndValid) {
   EXPECT_DOUBLE_EQ(settings.cx, 319.5);
   EXPECT_DOUBLE_EQ(settings.depth_factor, 5000.0);
   EXPECT_FALSE(settings.depth_noise.enabled);
+  EXPECT_DOUBLE_EQ(settings.loop_revisit, 0.0);
 }
 
 TEST(SynthSettings, InvalidFieldsAreNamedInTheError) {
@@ -46,6 +47,8 @@ TEST(SynthSettings, InvalidFieldsAreNamedInTheError) {
   EXPECT_NE(message([](SynthSettings& s) { s.max_depth = 20.0; }).find("max_depth"),
             std::string::npos);
   EXPECT_NE(message([](SynthSettings& s) { s.moving_objects = 4; }).find("moving_objects"),
+            std::string::npos);
+  EXPECT_NE(message([](SynthSettings& s) { s.loop_revisit = 1.5; }).find("loop_revisit"),
             std::string::npos);
 }
 

@@ -49,10 +49,11 @@ CameraPath::CameraPath(const SynthSettings& settings, const RoomLayout& layout) 
     return;
   }
 
-  // Loop: one revolution over the sequence. Every sway term makes a whole number of cycles in
-  // that time, so only the tremor and a deliberate drift keep the path from closing exactly.
+  // Loop: one revolution over the sequence, plus the revisit. Every sway term makes a whole
+  // number of cycles per revolution, so only the tremor and a deliberate drift keep the path
+  // from closing exactly, and the revisit retraces the start up to that drift.
   orbit_ = true;
-  orbit_period_ = settings.duration();
+  orbit_period_ = settings.duration() / (1.0 + settings.loop_revisit);
   orbit_radii_ = {half_x - 0.12, half_y - 0.12};
   orbit_start_ = random.uniform(0.0, kTwoPi);
   const double cycle = 1.0 / orbit_period_;  // Hz of one revolution
@@ -64,12 +65,13 @@ CameraPath::CameraPath(const SynthSettings& settings, const RoomLayout& layout) 
   for (Channel* channel : {&x_, &y_}) {
     channel->terms = {periodic(0.06, 3, 5), periodic(0.03, 7, 10), term(0.002, 1.1, 1.6)};
   }
-  // 0.1 m of drift over the sequence, in a random horizontal direction.
+  // 0.1 m of drift per revolution, in a random horizontal direction.
   x_.rate = 0.1 * std::cos(drift_angle) * cycle;
   y_.rate = 0.1 * std::sin(drift_angle) * cycle;
   z_.offset = layout.camera_height;
   z_.terms = {periodic(0.08, 2, 4), periodic(0.03, 6, 9), term(0.002, 1.2, 1.8)};
-  // Looking outwards and a little ahead of the motion; 0.1 rad (6 deg) of heading drift.
+  // Looking outwards and a little ahead of the motion; 0.1 rad (6 deg) of heading drift per
+  // revolution.
   yaw_.offset = 0.25;
   yaw_.rate = random.sign() * 0.1 * cycle;
   yaw_.terms = {periodic(0.12, 2, 4), periodic(0.04, 8, 12), term(0.003, 1.3, 2.0)};

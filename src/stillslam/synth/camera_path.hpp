@@ -8,7 +8,8 @@
 //  - loop: the camera circles the room's centre once, looking outwards, so its path is
 //    periodic over the sequence up to a small drift (about 0.1 m and 6 deg); it turns slowest
 //    around the start, so the first and last seconds see the same place from similar poses,
-//    which a loop closer must detect.
+//    which a loop closer must detect. With SynthSettings::loop_revisit > 0 the revolution is
+//    that much shorter than the sequence and the camera goes on round, seeing its start again.
 // The amplitudes sum to at most the free region of RoomLayout, so the camera is never inside or
 // next to a box, and every view sees textured surfaces between about 0.5 m and 4.5 m.
 #include <vector>

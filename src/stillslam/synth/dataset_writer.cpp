@@ -126,6 +126,7 @@ std::string description_json(const SyntheticSequence& sequence) {
       {"start_timestamp", s.start_timestamp},
       {"static_boxes", s.static_boxes},
       {"moving_objects", s.scenario == SynthScenario::dynamic ? s.moving_objects : 0},
+      {"loop_revisit", s.scenario == SynthScenario::loop ? s.loop_revisit : 0.0},
       {"texel_size", s.texel_size},
       {"edge_supersampling", s.edge_supersampling},
       {"texture_filtering", s.texture_filtering},

@@ -58,6 +58,8 @@ void SynthSettings::validate() const {
           "must be finite and non-negative");
   require(static_boxes >= 0 && static_boxes <= 12, "static_boxes", "must be in 0..12");
   require(moving_objects >= 0 && moving_objects <= 3, "moving_objects", "must be in 0..3");
+  require(loop_revisit >= 0.0 && loop_revisit <= 1.0, "loop_revisit",
+          "must be in [0, 1] revolutions, got " + std::to_string(loop_revisit));
   require(texel_size >= 0.0005 && texel_size <= 0.05, "texel_size",
           "must be in [0.0005, 0.05] metres");
   if (depth_noise.enabled) {

@@ -51,8 +51,13 @@ struct SynthSettings {
   double start_timestamp = 1000.0;  // s: timestamp of frame 0; frame k is at start + k / fps
   int static_boxes = 6;             // boxes standing along the short walls (some may not fit)
   int moving_objects = 3;           // used by the dynamic scenario only, 0..3
-  double texel_size = 0.003;        // m: texture resolution on every surface
-  bool edge_supersampling = true;   // 2x2 samples for colour where the visible surface changes
+  // Loop scenario only: the fraction of a revolution the camera goes on after it is back at
+  // its start, retracing the first part of the path (0..1). A revisit that long spans several
+  // keyframes, as a loop detector that wants consecutive consistent candidates needs; 0 ends
+  // the sequence where it began.
+  double loop_revisit = 0.0;
+  double texel_size = 0.003;       // m: texture resolution on every surface
+  bool edge_supersampling = true;  // 2x2 samples for colour where the visible surface changes
   // Mip-mapped, anisotropic texture lookups (anti-aliased); false reads the finest level at the
   // hit point only, which aliases, and exists to measure what the filtering buys.
   bool texture_filtering = true;
