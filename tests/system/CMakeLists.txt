@@ -1,1 +1,1 @@
-# tests of system/ are added as they land
+stillslam_add_test(system_tests unit system_test.cpp)

@@ -34,10 +34,6 @@ std::string depth_name(int depth) {
   }
 }
 
-std::string type_name(const cv::Mat& image) {
-  return fmt::format("{} {}-channel", depth_name(image.depth()), image.channels());
-}
-
 cv::Mat decode(const std::filesystem::path& file, int width, int height) {
   if (!std::filesystem::exists(file)) {
     throw Error(file, "image file does not exist");
@@ -60,11 +56,19 @@ cv::Mat decode(const std::filesystem::path& file, int width, int height) {
 
 }  // namespace
 
+std::string image_type_name(const cv::Mat& image) {
+  return fmt::format("{} {}-channel", depth_name(image.depth()), image.channels());
+}
+
 ColourImages read_colour_image(const std::filesystem::path& file, int width, int height,
                                bool colour_order_rgb) {
-  const cv::Mat image = decode(file, width, height);
+  return colour_images_from(decode(file, width, height), colour_order_rgb, file.string());
+}
+
+ColourImages colour_images_from(const cv::Mat& image, bool colour_order_rgb,
+                                const std::string& source) {
   if (image.depth() != CV_8U) {
-    throw Error(file, "colour image must be 8-bit, got " + type_name(image));
+    throw Error(source + ": colour image must be 8-bit, got " + image_type_name(image));
   }
   ColourImages out;
   switch (image.channels()) {
@@ -81,7 +85,8 @@ ColourImages read_colour_image(const std::filesystem::path& file, int width, int
       cv::cvtColor(image, out.bgr, cv::COLOR_GRAY2BGR);
       break;
     default:
-      throw Error(file, "colour image must have 1, 3 or 4 channels, got " + type_name(image));
+      throw Error(source + ": colour image must have 1, 3 or 4 channels, got " +
+                  image_type_name(image));
   }
   return out;
 }
@@ -90,23 +95,26 @@ cv::Mat read_depth_image(const std::filesystem::path& file, int width, int heigh
                          double depth_map_factor) {
   const cv::Mat raw = decode(file, width, height);
   if (raw.type() != CV_16UC1) {
-    throw Error(
-        file, "depth image must be 16-bit single-channel (TUM format PNG), got " + type_name(raw));
+    throw Error(file, "depth image must be 16-bit single-channel (TUM format PNG), got " +
+                          image_type_name(raw));
   }
-  const cv::Mat invalid = raw == kInvalidDepth;
-  if (cv::countNonZero(raw) - cv::countNonZero(invalid) == 0) {
+  if (cv::countNonZero(raw) - cv::countNonZero(raw == kInvalidDepth) == 0) {
     throw Error(file, "empty depth: no pixel has a depth reading (all 0 or 65535)");
   }
+  return depth_metres_from_raw(raw, depth_map_factor);
+}
+
+cv::Mat depth_metres_from_raw(const cv::Mat& raw, double depth_map_factor) {
   cv::Mat metres;
   raw.convertTo(metres, CV_32F, 1.0 / depth_map_factor);
-  metres.setTo(0.0f, invalid);
+  metres.setTo(0.0f, raw == kInvalidDepth);
   return metres;
 }
 
 cv::Mat read_grey_image(const std::filesystem::path& file, int width, int height) {
   const cv::Mat image = decode(file, width, height);
   if (image.type() != CV_8UC1) {
-    throw Error(file, "image must be 8-bit grey (single channel), got " + type_name(image));
+    throw Error(file, "image must be 8-bit grey (single channel), got " + image_type_name(image));
   }
   return image;
 }

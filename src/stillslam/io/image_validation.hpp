@@ -2,6 +2,7 @@
 // Decoding and checking the image files of a sequence. Every failure is an Error naming the
 // image file and what is wrong with it.
 #include <filesystem>
+#include <string>
 
 #include <opencv2/core.hpp>
 
@@ -21,6 +22,19 @@ struct ColourImages {
 // the same grey image as ORB-SLAM's.
 ColourImages read_colour_image(const std::filesystem::path& file, int width, int height,
                                bool colour_order_rgb);
+
+// The same conversion for an image already in memory (as cv::imread gives it, e.g. from a live
+// camera): throws Error starting with `source` for anything but 8-bit 1, 3 or 4 channels. The
+// colour image may share `image`'s pixels.
+ColourImages colour_images_from(const cv::Mat& image, bool colour_order_rgb,
+                                const std::string& source);
+
+// Raw 16-bit depth (CV_16UC1) to CV_32FC1 metres, raw / depth_map_factor, with 0 and 65535
+// (see below) as "no reading" (0).
+cv::Mat depth_metres_from_raw(const cv::Mat& raw, double depth_map_factor);
+
+// "16-bit unsigned 1-channel": an image's type in words, for error messages.
+std::string image_type_name(const cv::Mat& image);
 
 // A 16-bit single-channel depth PNG of exactly width x height, converted to CV_32FC1 metres as
 // raw / depth_map_factor. 0 means "no reading"; 65535 (7-Scenes' invalid marker, and a saturated

@@ -9,22 +9,9 @@
 
 #include "stillslam/geometry/se3.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
+#include "stillslam/system/tracking_state.hpp"
 
 namespace stillslam {
-
-enum class TrackingState { not_initialised, ok, lost };
-
-[[nodiscard]] inline const char* to_string(TrackingState state) {
-  switch (state) {
-    case TrackingState::not_initialised:
-      return "not_initialised";
-    case TrackingState::ok:
-      return "ok";
-    case TrackingState::lost:
-      return "lost";
-  }
-  return "unknown";
-}
 
 // Wall time of one named stage of one frame, in milliseconds.
 struct StageTime {
