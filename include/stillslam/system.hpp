@@ -56,6 +56,7 @@ class System {
   // files that are missing (Dynamics.strategy=none needs none).
   explicit System(const std::filesystem::path& settings_file, SystemOptions options = {});
   ~System();
+  // A moved-from System may only be assigned to or destroyed.
   System(System&&) noexcept;
   System& operator=(System&&) noexcept;
   System(const System&) = delete;

@@ -105,6 +105,24 @@ TEST_F(SystemApi, TracksSyntheticFramesToTheGroundTruth) {
   EXPECT_EQ(read_tum_trajectory(*dir_ / "keyframes.txt").size(), keyframes.size());
 }
 
+TEST_F(SystemApi, RealTimeModeMapsOnItsThreadAndFinishesAtShutdown) {
+  SystemOptions real_time = options();
+  real_time.deterministic = false;
+  System slam(settings_file(), real_time);
+  for (std::size_t i = 0; i < kFrames; ++i) {
+    slam.track_rgbd(frames_[i].colour, frames_[i].depth, sequence_->timestamp(i));
+  }
+  slam.shutdown();
+  const Trajectory trajectory = slam.trajectory();
+  ASSERT_EQ(trajectory.size(), kFrames);
+  const SE3 world_from_gt = sequence_->pose(0).inverse();
+  for (std::size_t i = 0; i < kFrames; ++i) {
+    const SE3 error = (world_from_gt * sequence_->pose(i)).inverse() * trajectory[i].pose;
+    EXPECT_LT(error.translation().norm(), 0.01) << "frame " << i;
+  }
+  EXPECT_GE(slam.keyframe_trajectory().size(), 1U);
+}
+
 TEST_F(SystemApi, MetricDepthTracksLikeRawDepth) {
   constexpr std::size_t kCompared = 12;
   System raw(settings_file(), options());
