@@ -22,7 +22,8 @@ struct Membership {
   std::vector<std::vector<bool>> in_mask;  // [region][keypoint]
   std::vector<bool> in_movable_box;        // [keypoint]
 
-  Membership(const OrbFeatures& features, const std::vector<SemanticRegion>& regions)
+  Membership(const OrbFeatures& features, const std::vector<SemanticRegion>& regions,
+             int mask_margin)
       : in_box(regions.size()), in_mask(regions.size()), in_movable_box(features.size(), false) {
     for (std::size_t r = 0; r < regions.size(); ++r) {
       in_box[r].assign(features.size(), false);
@@ -31,7 +32,7 @@ struct Membership {
         const cv::Point2f pixel = features.keypoints[i].pt;
         if (regions[r].in_box(pixel)) {
           in_box[r][i] = true;
-          in_mask[r][i] = regions[r].in_mask(pixel);
+          in_mask[r][i] = regions[r].near_mask(pixel, mask_margin);
           in_movable_box[i] = in_movable_box[i] || regions[r].is_movable();
         }
       }
@@ -59,7 +60,7 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
   if (strategy == DynamicStrategy::none) {
     return result;
   }
-  const Membership membership(features, regions);
+  const Membership membership(features, regions, settings_.mask_margin_px);
 
   // The mobility of each keypoint's mask (0 outside every mask): eq. 3 for every strategy.
   std::vector<double> mask_mobility(n, 0.0);
@@ -79,7 +80,17 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
     for (std::size_t i = 0; i < n; ++i) {
       reference[i] = !membership.in_movable_box[i];
     }
-    evidence = epipolar_.measure(grey, features, reference, membership.in_movable_box);
+    // combined asks the epipolar test about potentially dynamic regions only.
+    std::vector<bool> judged = membership.in_movable_box;
+    if (strategy == DynamicStrategy::combined) {
+      std::fill(judged.begin(), judged.end(), false);
+      for (std::size_t r = 0; r < regions.size(); ++r) {
+        for (std::size_t i = 0; is_potential_class(regions[r]) && i < n; ++i) {
+          judged[i] = judged[i] || membership.in_box[r][i];
+        }
+      }
+    }
+    evidence = epipolar_.measure(grey, features, reference, judged);
     result.has_fundamental = evidence.fundamental.has_value();
   }
   const double epsilon = settings_.epipolar.threshold_px;
@@ -175,25 +186,6 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
         break;
       }
       result.dynamic = decision.dynamic;
-      // The rest of a dynamic class's box is judged by the epipolar test, within eq. 1's budget:
-      // pose estimation keeps at least min_static_points (a bad F can flag a whole box).
-      std::vector<std::size_t> box_outliers;
-      for (std::size_t i = 0; i < n; ++i) {
-        bool in_dynamic_box = false;
-        for (std::size_t r = 0; r < regions.size(); ++r) {
-          in_dynamic_box = in_dynamic_box || (is_dynamic_class(regions[r]) &&
-                                              membership.in_box[r][i] && !membership.in_mask[r][i]);
-        }
-        if (in_dynamic_box && outlier[i] && !result.dynamic[i]) {
-          box_outliers.push_back(i);
-        }
-      }
-      if (decision.static_points - static_cast<int>(box_outliers.size()) >=
-          settings_.mobility.min_static_points) {
-        for (std::size_t i : box_outliers) {
-          result.dynamic[i] = true;
-        }
-      }
       break;
     }
   }

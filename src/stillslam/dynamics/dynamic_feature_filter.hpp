@@ -10,8 +10,10 @@
 //  mobility         points inside masks are dynamic when their class's mobility exceeds the
 //                   adaptive m_th (eq. 1).
 //  combined         masks of dynamic classes, and of potentially dynamic regions that eq. 4
-//                   finds moving, by eq. 1 with the adaptive m_th; the rest of a dynamic class's
-//                   box (background beside the person) by the epipolar test.
+//                   finds moving, by eq. 1 with the adaptive m_th. The epipolar test judges the
+//                   potentially dynamic regions only: beside a person inside the box is
+//                   background by the mask, and flow there fails at the moving silhouette
+//                   (measured on dynaug: the box test's rejections were mostly still points).
 //
 // Points that no region covers are always kept: the pose optimiser's robust kernel and the
 // map's culling handle what detection misses.

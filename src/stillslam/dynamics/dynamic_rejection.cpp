@@ -50,7 +50,7 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
   cv::Mat moving;
   if (outcome.semantics.dynamic_frame || !outcome.dynamic_pixels.empty()) {
     moving = dynamic_region_mask(outcome.regions, outcome.classification.region_moving,
-                                 image.grey.size());
+                                 image.grey.size(), settings_.dynamics.mask_margin_px);
   }
   if (outcome.dynamic_pixels.empty()) {
     outcome.kept = std::move(features);

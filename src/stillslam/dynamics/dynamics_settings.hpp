@@ -40,9 +40,10 @@ struct EpipolarCheckSettings {
 
 struct RegionStateSettings {
   // Eq. 4, T = 1 / (1 + exp(-(N_m + 1) / N_a)): a potentially dynamic region is moving when
-  // T exceeds this. T lies in (0.5, 0.73] for N_m <= N_a; 0.6 means about 40 % outliers. The
-  // paper sets the threshold per application and prints none.
-  double moving_threshold = 0.6;
+  // T exceeds this. T lies in (0.5, 0.73] for N_m <= N_a; 0.65 means (N_m + 1) / N_a > 0.62,
+  // most of the region's points off their epipolar lines. The paper sets the threshold per
+  // application and prints none; 0.6 (40 %) flagged still chairs and books under motion blur.
+  double moving_threshold = 0.65;
   int min_points = 5;  // fewer keypoints in the region: its state is unknown and it is kept
 };
 
@@ -64,6 +65,11 @@ struct DynamicsSettings {
   // disc of this radius around every other rejected keypoint), so the frame spends its whole
   // feature budget on the still scene; 0 keeps the first extraction's survivors only.
   int reextract_radius_px = 8;
+  // A keypoint within this distance of a mask is inside it: ORB corners sit on a person's
+  // outline, and depth edges a pixel or two off the colour edge. On dynaug walking, keypoint
+  // recall against the ground-truth masks was 0.91 / 0.94 / 0.97 with 0 / 1 / 2 px, precision
+  // 0.84 / 0.86 / 0.84.
+  int mask_margin_px = 2;
   // ... but only when at least this share of the keypoints was rejected: below it the
   // survivors are enough and a second extraction would only cost time.
   double reextract_min_share = 0.1;

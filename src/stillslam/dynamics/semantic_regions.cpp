@@ -1,5 +1,9 @@
 #include "stillslam/dynamics/semantic_regions.hpp"
 
+#include <array>
+
+#include <opencv2/imgproc.hpp>
+
 namespace stillslam {
 
 std::vector<SemanticRegion> make_semantic_regions(std::vector<Detection> detections,
@@ -16,8 +20,35 @@ std::vector<SemanticRegion> make_semantic_regions(std::vector<Detection> detecti
   return regions;
 }
 
+bool SemanticRegion::near_mask(cv::Point2f pixel, int margin) const {
+  if (in_mask(pixel)) {
+    return true;
+  }
+  if (margin <= 0 || !detection.has_mask()) {
+    return false;
+  }
+  // Eight directions at the margin's radius and half of it.
+  constexpr float kDiagonal = 0.7071F;
+  const std::array<cv::Point2f, 8> directions{{{1, 0},
+                                               {-1, 0},
+                                               {0, 1},
+                                               {0, -1},
+                                               {kDiagonal, kDiagonal},
+                                               {-kDiagonal, kDiagonal},
+                                               {kDiagonal, -kDiagonal},
+                                               {-kDiagonal, -kDiagonal}}};
+  for (const float radius : {static_cast<float>(margin), 0.5F * static_cast<float>(margin)}) {
+    for (const cv::Point2f& direction : directions) {
+      if (in_mask(pixel + radius * direction)) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 cv::Mat dynamic_region_mask(const std::vector<SemanticRegion>& regions,
-                            const std::vector<bool>& moving, cv::Size size) {
+                            const std::vector<bool>& moving, cv::Size size, int margin) {
   cv::Mat mask(size, CV_8U, cv::Scalar(0));
   for (std::size_t r = 0; r < regions.size(); ++r) {
     const SemanticRegion& region = regions[r];
@@ -32,6 +63,10 @@ cv::Mat dynamic_region_mask(const std::vector<SemanticRegion>& regions,
     } else {
       mask(roi).setTo(255);
     }
+  }
+  if (margin > 0) {
+    const int diameter = 2 * margin + 1;
+    cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, {diameter, diameter}));
   }
   return mask;
 }

@@ -16,6 +16,8 @@ struct SemanticRegion {
 
   [[nodiscard]] bool in_box(cv::Point2f pixel) const { return detection.box.contains(pixel); }
   [[nodiscard]] bool in_mask(cv::Point2f pixel) const { return covers(detection, pixel); }
+  // Inside the mask or within `margin` pixels of it (sampled on a circle of that radius).
+  [[nodiscard]] bool near_mask(cv::Point2f pixel, int margin) const;
   [[nodiscard]] bool is_movable() const {
     return motion.category == MotionCategory::dynamic ||
            motion.category == MotionCategory::potentially_dynamic;
@@ -28,7 +30,9 @@ struct SemanticRegion {
 
 // CV_8U image of `size`, 255 where a region of a dynamic class (or a potentially dynamic one in
 // `moving`) has its mask: what a keyframe keeps of its frame's semantics.
+// `margin` grows each mask by that many pixels (see SemanticRegion::near_mask).
 [[nodiscard]] cv::Mat dynamic_region_mask(const std::vector<SemanticRegion>& regions,
-                                          const std::vector<bool>& moving, cv::Size size);
+                                          const std::vector<bool>& moving, cv::Size size,
+                                          int margin = 0);
 
 }  // namespace stillslam

@@ -13,13 +13,15 @@ namespace {
 // The object's depth: the nearest strong peak of the core's depth histogram, refined to the
 // median of the core depths in that peak's bin and its neighbours.
 std::optional<float> dominant_near_depth(const cv::Mat& depth, const cv::Rect& core,
-                                         const DepthMaskSettings& settings) {
+                                         const DepthMaskSettings& settings,
+                                         const cv::Mat& claimed) {
   std::vector<float> values;
   values.reserve(static_cast<std::size_t>(core.area()));
   for (int v = core.y; v < core.y + core.height; ++v) {
     const float* row = depth.ptr<float>(v);
+    const unsigned char* taken = claimed.empty() ? nullptr : claimed.ptr<unsigned char>(v);
     for (int u = core.x; u < core.x + core.width; ++u) {
-      if (row[u] > 0.0F && std::isfinite(row[u])) {
+      if (row[u] > 0.0F && std::isfinite(row[u]) && (taken == nullptr || taken[u] == 0)) {
         values.push_back(row[u]);
       }
     }
@@ -142,17 +144,33 @@ void fill_unknown_runs(cv::Mat& mask, const cv::Mat& depth_roi, bool along_rows,
 
 }  // namespace
 
+namespace {
+
+cv::Rect core_of(const cv::Rect& box, const DepthMaskSettings& settings) {
+  const int core_w = std::max(1, static_cast<int>(box.width * settings.core_fraction));
+  const int core_h = std::max(1, static_cast<int>(box.height * settings.core_fraction));
+  return {box.x + (box.width - core_w) / 2, box.y + (box.height - core_h) / 2, core_w, core_h};
+}
+
+std::optional<float> box_layer_depth(const cv::Mat& depth, const cv::Rect& roi,
+                                     const DepthMaskSettings& settings) {
+  const cv::Rect box = roi & cv::Rect(0, 0, depth.cols, depth.rows);
+  if (box.empty() || depth.type() != CV_32FC1) {
+    return std::nullopt;
+  }
+  return dominant_near_depth(depth, core_of(box, settings), settings, {});
+}
+
+}  // namespace
+
 cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
-                            const DepthMaskSettings& settings) {
+                            const DepthMaskSettings& settings, const cv::Mat& claimed) {
   const cv::Rect box = roi & cv::Rect(0, 0, depth.cols, depth.rows);
   if (box.empty() || depth.type() != CV_32FC1) {
     return {};
   }
-  const int core_w = std::max(1, static_cast<int>(box.width * settings.core_fraction));
-  const int core_h = std::max(1, static_cast<int>(box.height * settings.core_fraction));
-  const cv::Rect core(box.x + (box.width - core_w) / 2, box.y + (box.height - core_h) / 2, core_w,
-                      core_h);
-  const std::optional<float> layer = dominant_near_depth(depth, core, settings);
+  const cv::Rect core = core_of(box, settings);
+  const std::optional<float> layer = dominant_near_depth(depth, core, settings, claimed);
   if (!layer) {
     return {};
   }
@@ -232,15 +250,35 @@ void fuse_instance_mask(Detection& detection, cv::Mat segmentation, cv::Size ima
 
 void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& depth,
                            cv::Size image_size, const InstanceMaskSettings& settings) {
-  for (Detection& detection : detections) {
+  const bool from_depth = settings.depth_masks && !depth.empty();
+  // Near objects first: where boxes overlap (one person behind another), the farther box's
+  // layer is voted by the core pixels the nearer objects' masks have not explained.
+  std::vector<std::pair<float, std::size_t>> order;
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    const std::optional<float> z =
+        from_depth && !detections[i].has_mask()
+            ? box_layer_depth(depth, pixel_rect(detections[i].box, image_size), settings.depth)
+            : std::nullopt;
+    order.emplace_back(z.value_or(0.0F), i);
+  }
+  std::sort(order.begin(), order.end());
+  cv::Mat claimed;
+  if (from_depth) {
+    claimed = cv::Mat::zeros(depth.size(), CV_8U);
+  }
+  for (const auto& [z, i] : order) {
+    Detection& detection = detections[i];
     cv::Mat segmentation;
+    const cv::Rect roi = pixel_rect(detection.box, image_size);
     if (detection.has_mask()) {
       segmentation = detection.mask;
-    } else if (settings.depth_masks && !depth.empty()) {
-      segmentation =
-          segment_depth_layer(depth, pixel_rect(detection.box, image_size), settings.depth);
+    } else if (from_depth) {
+      segmentation = segment_depth_layer(depth, roi, settings.depth, claimed);
     }
     fuse_instance_mask(detection, std::move(segmentation), image_size, settings.fusion);
+    if (from_depth && detection.has_mask()) {
+      claimed(detection.mask_roi).setTo(255, detection.mask);
+    }
   }
 }
 

@@ -42,8 +42,11 @@ struct InstanceMaskSettings {
 
 // Box-local CV_8U mask (255 = object) of the dominant near depth layer inside `roi` of `depth`
 // (CV_32F metres, 0 = no reading), or an empty Mat when the box has too little depth.
+// `claimed` (optional, CV_8U image-sized): pixels already explained by nearer objects, which
+// do not vote for this object's layer.
 [[nodiscard]] cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
-                                          const DepthMaskSettings& settings);
+                                          const DepthMaskSettings& settings,
+                                          const cv::Mat& claimed = {});
 
 // Eq. 4 of the lightweight substation vSLAM: obj_mask = seg_mask when s_o > t_o, else the box
 // (an empty mask: covers() then answers by the box). `segmentation` is box-local over
@@ -52,7 +55,8 @@ void fuse_instance_mask(Detection& detection, cv::Mat segmentation, cv::Size ima
                         const MaskFusionSettings& settings);
 
 // Gives every detection its fused mask: the model's own mask when it has one, otherwise (when
-// enabled and depth is given) the depth layer, each put through eq. 4.
+// enabled and depth is given) the depth layer, each put through eq. 4. Depth layers are
+// segmented near to far so an object half hidden behind another gets its own layer.
 void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& depth,
                            cv::Size image_size, const InstanceMaskSettings& settings);
 

@@ -158,6 +158,10 @@ std::vector<SettingKey> semantic_setting_keys() {
   keys.push_back(flag_key(
       "Semantics.depthMasks", "1 = segment box-only detections from depth (default), 0 = boxes",
       [](auto& s) -> auto& { return s.masks.depth_masks; }));
+  keys.push_back(int_key(
+      "Dynamics.maskMarginPx",
+      "a keypoint this close (px) to a moving object's mask is on the object, >= 0", kNonNegative,
+      [](auto& s) -> auto& { return s.dynamics.mask_margin_px; }));
   keys.push_back(real_key(
       "Semantics.maskAreaRatio", {},
       "t_o of eq. 4: a mask covering less of its box than this is replaced by the box, in [0, 1]",
