@@ -1,6 +1,7 @@
 // Median time of one detect() call (pre-processing, cv::dnn forward pass and decoding) per
 // 640x480 TUM frame, for every shipped detector at its native input size, and the default
-// model under a 1-thread OpenCV pool to show what cv::setNumThreads costs detection.
+// model under a 1-thread OpenCV pool to show what cv::setNumThreads costs detection; and the
+// SINet person mask per person crop (crop, 320x320 forward pass, softmax, resize back).
 //   detector_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "stillslam/semantics/object_detector.hpp"
+#include "stillslam/semantics/portrait_segmenter.hpp"
 
 namespace {
 
@@ -56,6 +58,22 @@ void detect_frame(benchmark::State& state, const std::string& model, cv::Size in
   cv::setNumThreads(previous_threads);
 }
 
+// One segment() call on the standing man's box of the TUM frame (yolox_nano's box, 177x470).
+void segment_person(benchmark::State& state) {
+  const cv::Mat frame = tum_frame();
+  if (frame.empty()) {
+    state.SkipWithError("shared TUM frame missing");
+    return;
+  }
+  stillslam::PortraitSegmenter segmenter({.models_dir = shared_dir() / "models"});
+  const cv::Rect box(462, 2, 177, 470);
+  (void)segmenter.segment(frame, box);  // first call allocates the network's buffers
+  for (auto _ : state) {
+    const cv::Mat mask = segmenter.segment(frame, box);
+    benchmark::DoNotOptimize(mask.data);
+  }
+}
+
 void register_all() {
   const std::string models[] = {"yolox_nano", "yolo_fastest_1.1_xl", "yolo_fastest_1.1_body",
                                 "fastestdet", "yolo_fastestv2"};
@@ -72,6 +90,9 @@ void register_all() {
       ->UseRealTime();
   benchmark::RegisterBenchmark("detect_640x480/yolox_nano/opencv_threads:1", detect_frame,
                                std::string("yolox_nano"), cv::Size(), 1)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("segment_person_crop/sinet_portrait", segment_person)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
 }

@@ -1,19 +1,17 @@
 // Depth-layer instance masks and the eq. 4 fusion, on a synthetic scene and on the real TUM
-// walking_xyz frame (two people), against the people's masks that dynaug's make_sprites.py cut
-// from the same frame (depth + grabCut + hand-drawn fixups; checked by eye: wxyz_p1 is the
-// standing man, wxyz_p0 the sitting man together with the seat and back of his chair).
+// walking_xyz frame (two people), against the people's hand-checked masks
+// (support/reference_masks.hpp).
 #include "stillslam/semantics/instance_masks.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "stillslam/semantics/object_detector.hpp"
+#include "support/reference_masks.hpp"
 #include "support/shared_data.hpp"
 
 namespace stillslam {
@@ -21,21 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double mask_iou(const cv::Mat& a, const cv::Mat& b) {
-  const int intersection = cv::countNonZero(a & b);
-  const int union_area = cv::countNonZero(a | b);
-  return union_area > 0 ? static_cast<double>(intersection) / union_area : 0.0;
-}
-
-cv::Mat full_image_mask(const Detection& detection, cv::Size size) {
-  cv::Mat mask(size, CV_8U, cv::Scalar(0));
-  if (detection.has_mask()) {
-    mask(detection.mask_roi).setTo(255, detection.mask);
-  } else {
-    mask(pixel_rect(detection.box, size)).setTo(255);
-  }
-  return mask;
-}
+using test::full_image_mask;
+using test::mask_iou;
 
 TEST(DepthLayerMask, SeparatesAPersonFromTheWallBehindHim) {
   cv::Mat depth(480, 640, CV_32F, cv::Scalar(4.0F));  // wall
@@ -68,12 +53,12 @@ TEST(MaskFusion, KeepsTheBoxWhenTheSegmentationCoversTooLittleOfIt) {
 }
 
 TEST(DepthLayerMask, MatchesTheHandCheckedMasksOfBothPeopleInWalkingXyz) {
-  STILLSLAM_REQUIRE_SHARED(frame, "data/tum/rgbd_dataset_freiburg3_walking_xyz_1frame");
+  STILLSLAM_REQUIRE_SHARED(frame, test::kWalkingXyzFrame);
   STILLSLAM_REQUIRE_SHARED(sprites, "data/sprites");
   STILLSLAM_REQUIRE_SHARED(models, "models/yolox_nano");
-  const cv::Mat colour = cv::imread((frame / "rgb" / "1341846313.592026.png").string());
+  const cv::Mat colour = cv::imread((frame / test::kWalkingXyzColour).string());
   const cv::Mat raw_depth =
-      cv::imread((frame / "depth" / "1341846313.592088.png").string(), cv::IMREAD_UNCHANGED);
+      cv::imread((frame / test::kWalkingXyzDepth).string(), cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(colour.empty());
   ASSERT_FALSE(raw_depth.empty());
   cv::Mat depth;
@@ -90,17 +75,8 @@ TEST(DepthLayerMask, MatchesTheHandCheckedMasksOfBothPeopleInWalkingXyz) {
   attach_instance_masks(people, depth, colour.size(), InstanceMaskSettings{});
 
   for (const char* name : {"wxyz_p0", "wxyz_p1"}) {
-    std::ifstream sidecar(sprites / (std::string(name) + ".json"));
-    const auto meta = nlohmann::json::parse(sidecar);
-    const cv::Mat sprite =
-        cv::imread((sprites / (std::string(name) + ".png")).string(), cv::IMREAD_UNCHANGED);
-    ASSERT_EQ(sprite.channels(), 4) << name;
-    cv::Mat alpha;
-    cv::extractChannel(sprite, alpha, 3);
-    cv::Mat truth(colour.size(), CV_8U, cv::Scalar(0));
-    const int x0 = meta["crop_xyxy"][0];
-    const int y0 = meta["crop_xyxy"][1];
-    truth(cv::Rect(x0, y0, alpha.cols, alpha.rows)).setTo(255, alpha >= 128);
+    const cv::Mat truth = test::reference_mask(sprites, name, colour.size());
+    ASSERT_FALSE(truth.empty()) << name;
 
     double best = 0.0;
     for (const Detection& person : people) {

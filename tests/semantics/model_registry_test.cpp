@@ -34,41 +34,70 @@ const nlohmann::json* find_file(const nlohmann::json& model, const std::string& 
   return nullptr;
 }
 
-TEST(ModelRegistry, AgreesWithTheManifest) {
-  const nlohmann::json manifest = read_manifest();
-  std::set<std::string> manifest_detectors;
+std::set<std::string> manifest_names_of_kind(const nlohmann::json& manifest,
+                                             const std::string& kind) {
+  std::set<std::string> names;
   for (const auto& model : manifest.at("models")) {
-    if (model.at("kind") == "detector") {
-      manifest_detectors.insert(model.at("name").get<std::string>());
+    if (model.at("kind") == kind) {
+      names.insert(model.at("name").get<std::string>());
     }
   }
+  return names;
+}
+
+const nlohmann::json* find_model_entry(const nlohmann::json& manifest, const std::string& name) {
+  for (const auto& candidate : manifest.at("models")) {
+    if (candidate.at("name") == name) {
+      return &candidate;
+    }
+  }
+  return nullptr;
+}
+
+// The manifest entry `model` lists the registry's input size and files with their sha256.
+void expect_entry_agrees(const nlohmann::json& model, cv::Size input_size, bool fixed_input_size,
+                         const std::vector<ModelFile>& files) {
+  EXPECT_EQ(model.at("input_size")[0].get<int>(), input_size.width);
+  EXPECT_EQ(model.at("input_size")[1].get<int>(), input_size.height);
+  EXPECT_EQ(model.at("fixed_input_size").get<bool>(), fixed_input_size);
+  for (const ModelFile& file : files) {
+    const nlohmann::json* entry = find_file(model, file.name);
+    ASSERT_NE(entry, nullptr) << file.name;
+    EXPECT_EQ(entry->value("sha256", std::string()), file.sha256) << file.name;
+  }
+}
+
+TEST(ModelRegistry, AgreesWithTheManifest) {
+  const nlohmann::json manifest = read_manifest();
   std::set<std::string> registry_names;
   for (const ModelSpec& spec : model_registry()) {
     registry_names.insert(spec.name);
     SCOPED_TRACE(spec.name);
-    const nlohmann::json* model = nullptr;
-    for (const auto& candidate : manifest.at("models")) {
-      if (candidate.at("name") == spec.name) {
-        model = &candidate;
-      }
-    }
+    const nlohmann::json* model = find_model_entry(manifest, spec.name);
     ASSERT_NE(model, nullptr);
     EXPECT_EQ(parse_decoder_kind(model->at("decoder").get<std::string>()), spec.decoder);
-    EXPECT_EQ(model->at("input_size")[0].get<int>(), spec.input_size.width);
-    EXPECT_EQ(model->at("input_size")[1].get<int>(), spec.input_size.height);
-    EXPECT_EQ(model->at("fixed_input_size").get<bool>(), spec.fixed_input_size);
     std::vector<ModelFile> files{spec.network, spec.class_names};
     if (spec.config) {
       files.push_back(*spec.config);
     }
-    for (const ModelFile& file : files) {
-      const nlohmann::json* entry = find_file(*model, file.name);
-      ASSERT_NE(entry, nullptr) << file.name;
-      EXPECT_EQ(entry->value("sha256", std::string()), file.sha256) << file.name;
-    }
+    expect_entry_agrees(*model, spec.input_size, spec.fixed_input_size, files);
   }
-  EXPECT_EQ(registry_names, manifest_detectors);
+  EXPECT_EQ(registry_names, manifest_names_of_kind(manifest, "detector"));
   EXPECT_EQ(DetectorSettings{}.model, "yolox_nano");
+}
+
+TEST(ModelRegistry, PersonSegmentersAgreeWithTheManifest) {
+  const nlohmann::json manifest = read_manifest();
+  std::set<std::string> registry_names;
+  for (const SegmenterSpec& spec : segmenter_registry()) {
+    registry_names.insert(spec.name);
+    SCOPED_TRACE(spec.name);
+    const nlohmann::json* model = find_model_entry(manifest, spec.name);
+    ASSERT_NE(model, nullptr);
+    expect_entry_agrees(*model, spec.input_size, spec.fixed_input_size, {spec.network});
+  }
+  EXPECT_EQ(registry_names, manifest_names_of_kind(manifest, "person_segmenter"));
+  EXPECT_EQ(find_segmenter("sinet_portrait").network.name, "SINet.onnx");
 }
 
 TEST(ModelRegistry, ChecksumsMatchTheSharedFiles) {

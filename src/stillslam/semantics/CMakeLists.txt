@@ -5,11 +5,13 @@ target_sources(stillslam PRIVATE
   detection.cpp
   detection_drawing.cpp
   detection_provider.cpp
+  dnn_net.cpp
   image_transform.cpp
   instance_masks.cpp
   model_registry.cpp
   nms.cpp
   object_detector.cpp
+  portrait_segmenter.cpp
   sha256.cpp)
 # default_models_dir() looks for models relative to the repository the binary was built from.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/model_registry.cpp

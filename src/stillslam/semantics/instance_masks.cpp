@@ -7,6 +7,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "stillslam/semantics/coco_classes.hpp"
+#include "stillslam/semantics/portrait_segmenter.hpp"
+
 namespace stillslam {
 namespace {
 
@@ -140,6 +143,11 @@ void fill_unknown_runs(cv::Mat& mask, const cv::Mat& depth_roi, bool along_rows,
   }
 }
 
+// SINet knows people only; "body" (Yolo-Fastest's person model) and other spellings count.
+bool is_person(const Detection& detection) {
+  return canonical_coco_name(detection.class_name) == "person";
+}
+
 }  // namespace
 
 cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
@@ -231,7 +239,8 @@ void fuse_instance_mask(Detection& detection, cv::Mat segmentation, cv::Size ima
 }
 
 void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& depth,
-                           cv::Size image_size, const InstanceMaskSettings& settings) {
+                           cv::Size image_size, const InstanceMaskSettings& settings,
+                           const PortraitMasks& portrait) {
   for (Detection& detection : detections) {
     cv::Mat segmentation;
     if (detection.has_mask()) {
@@ -239,6 +248,9 @@ void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& de
     } else if (settings.depth_masks && !depth.empty()) {
       segmentation =
           segment_depth_layer(depth, pixel_rect(detection.box, image_size), settings.depth);
+    } else if (depth.empty() && portrait.segmenter != nullptr && is_person(detection)) {
+      segmentation =
+          portrait.segmenter->segment(portrait.bgr, pixel_rect(detection.box, image_size));
     }
     fuse_instance_mask(detection, std::move(segmentation), image_size, settings.fusion);
   }

@@ -2,7 +2,8 @@
 // Instance masks for box-only detectors. For RGB-D a box holds the object and whatever lies
 // behind it; the object is the box's dominant near depth layer (the lightweight substation
 // paper's segmentation role, taken here by depth). Then the paper's eq. 4 decides per object
-// whether the segmentation or the plain box is the better mask.
+// whether the segmentation or the plain box is the better mask. Without depth (RGB only) a
+// person's mask can come from a portrait segmenter (SINet) on the box crop instead.
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -51,9 +52,21 @@ struct InstanceMaskSettings {
 void fuse_instance_mask(Detection& detection, cv::Mat segmentation, cv::Size image_size,
                         const MaskFusionSettings& settings);
 
-// Gives every detection its fused mask: the model's own mask when it has one, otherwise (when
-// enabled and depth is given) the depth layer, each put through eq. 4.
+class PortraitSegmenter;
+
+// The third mask source, for RGB-only frames: the portrait segmenter run on each person's box
+// in the colour frame the detections came from. Unset (the default) leaves such people with
+// their boxes.
+struct PortraitMasks {
+  PortraitSegmenter* segmenter = nullptr;  // not owned
+  cv::Mat bgr;                             // the detections' frame, CV_8UC3 (or CV_8UC1 grey)
+};
+
+// Gives every detection its fused mask, from the first source that applies: the model's own
+// mask when it has one; otherwise, when enabled and depth is given, the depth layer; otherwise,
+// for people when `portrait` has a segmenter, the portrait mask. Each goes through eq. 4.
 void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& depth,
-                           cv::Size image_size, const InstanceMaskSettings& settings);
+                           cv::Size image_size, const InstanceMaskSettings& settings,
+                           const PortraitMasks& portrait = {});
 
 }  // namespace stillslam

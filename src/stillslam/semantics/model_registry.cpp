@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <utility>
 
+#include "stillslam/semantics/sha256.hpp"
 #include "stillslam/util/error.hpp"
 
 #ifndef STILLSLAM_SOURCE_DIR
@@ -50,6 +51,18 @@ ModelSpec ultralytics_model(std::string name, DecoderKind decoder) {
   spec.input_format = ultralytics_format();
   spec.default_score_threshold = 0.25f;
   return spec;
+}
+
+template <typename Spec>
+Spec find_by_name(std::vector<Spec> specs, std::string_view name, const std::string& what) {
+  std::string known;
+  for (Spec& spec : specs) {
+    if (spec.name == name) {
+      return std::move(spec);
+    }
+    known += (known.empty() ? "" : ", ") + spec.name;
+  }
+  throw Error("unknown " + what + " '" + std::string(name) + "' (known: " + known + ")");
 }
 
 }  // namespace
@@ -157,14 +170,47 @@ std::vector<ModelSpec> model_registry() {
 }
 
 ModelSpec find_model(std::string_view name) {
-  std::string known;
-  for (ModelSpec& spec : model_registry()) {
-    if (spec.name == name) {
-      return std::move(spec);
-    }
-    known += (known.empty() ? "" : ", ") + spec.name;
+  return find_by_name(model_registry(), name, "detector model");
+}
+
+std::vector<SegmenterSpec> segmenter_registry() {
+  SegmenterSpec sinet;
+  sinet.name = "sinet_portrait";
+  // The logits export: the decoding (softmax over the two channels) stays ours, so the person
+  // probability threshold can be chosen; SINet_Softmax.onnx is the same net with it built in.
+  sinet.network = {"SINet.onnx",
+                   "f35b9e40a455248ddb53fcae605b7cb3f0fcebaa6aa7c6e4d76e928cfb0ce995"};
+  sinet.input_size = {320, 320};
+  sinet.fixed_input_size = true;
+  // SINet's training normalisation as shared/models/README.md gives it: mean/std on 0-255 BGR
+  // values, then a further 1/255. Checked on walking_xyz: without the 1/255, or with plain
+  // 1/255 and no mean/std, the people's masks fall to IoU < 0.2 against the reference.
+  sinet.mean = {102.890434, 111.25247, 126.91212};
+  sinet.std = {62.93292, 62.82138, 66.355705};
+  sinet.pixel_scale = 1.0 / 255.0;
+  sinet.person_channel = 1;
+  return {sinet};
+}
+
+SegmenterSpec find_segmenter(std::string_view name) {
+  return find_by_name(segmenter_registry(), name, "person segmenter model");
+}
+
+void check_model_file(const std::filesystem::path& path, const ModelFile& file,
+                      bool verify_checksum) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw Error(path,
+                "model file is missing (download it with scripts/download_models.sh, or "
+                "point --models-dir / $STILLSLAM_MODELS_DIR at a folder that has it)");
   }
-  throw Error("unknown detector model '" + std::string(name) + "' (known: " + known + ")");
+  if (verify_checksum && !file.sha256.empty()) {
+    const std::string actual = sha256_hex_of_file(path);
+    if (actual != file.sha256) {
+      throw Error(path, "model file is corrupt or a different version: sha256 " + actual +
+                            ", expected " + file.sha256 + " (download it again)");
+    }
+  }
 }
 
 std::filesystem::path default_models_dir() {

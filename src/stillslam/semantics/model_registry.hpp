@@ -1,6 +1,7 @@
 #pragma once
-// The detector models stillslam knows: which files, which decoder, which input. Mirrors
-// models/manifest.json at the repository root (a test checks that the two agree).
+// The models stillslam knows: which files, which decoder, which input, for the detectors and
+// for the person segmenter. Mirrors models/manifest.json at the repository root (a test checks
+// that the two agree).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -53,6 +54,32 @@ std::vector<ModelSpec> model_registry();
 
 // Throws stillslam::Error listing the known names when `name` is not one of them.
 ModelSpec find_model(std::string_view name);
+
+// A person segmenter: a portrait network run on one person's box crop (manifest kind
+// "person_segmenter"). input = ((bgr - mean) / std) * pixel_scale, stretched to input_size;
+// the output is [1, classes, H, W] logits at the input size.
+struct SegmenterSpec {
+  std::string name;  // also the folder under the models dir
+  ModelFile network;
+  cv::Size input_size;
+  bool fixed_input_size = true;
+  cv::Scalar mean;  // per channel, B G R, on 0-255 values
+  cv::Scalar std;   // per channel, B G R, divides after the mean
+  double pixel_scale = 1.0;
+  int person_channel = 1;  // the output channel of "person"; the other is background
+};
+
+// The shipped person segmenters (sinet_portrait).
+std::vector<SegmenterSpec> segmenter_registry();
+
+// Throws stillslam::Error listing the known names when `name` is not one of them.
+SegmenterSpec find_segmenter(std::string_view name);
+
+// Checks one file of a registry model before cv::dnn reads it: throws stillslam::Error naming
+// `path` when it is missing, or (verify_checksum, and the registry knows its sha256) when its
+// sha256 differs: a truncated download that cv::dnn may still load without complaint.
+void check_model_file(const std::filesystem::path& path, const ModelFile& file,
+                      bool verify_checksum);
 
 // Where models live when nothing is given: $STILLSLAM_MODELS_DIR, else the first existing of
 // <source>/models/cache (where scripts/download_models.sh puts them) and <source>/../shared/models

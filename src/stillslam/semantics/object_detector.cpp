@@ -7,7 +7,7 @@
 
 #include "stillslam/semantics/coco_classes.hpp"
 #include "stillslam/semantics/decoders.hpp"
-#include "stillslam/semantics/sha256.hpp"
+#include "stillslam/semantics/dnn_net.hpp"
 #include "stillslam/util/error.hpp"
 
 namespace stillslam {
@@ -71,22 +71,6 @@ cv::Rect2f clip_to_image(const cv::Rect2f& box, cv::Size image_size) {
                           static_cast<float>(image_size.height));
 }
 
-void check_file(const std::filesystem::path& path, const ModelFile& file, bool verify_checksum) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    throw Error(path,
-                "model file is missing (download it with scripts/download_models.sh, or "
-                "point --models-dir / $STILLSLAM_MODELS_DIR at a folder that has it)");
-  }
-  if (verify_checksum && !file.sha256.empty()) {
-    const std::string actual = sha256_hex_of_file(path);
-    if (actual != file.sha256) {
-      throw Error(path, "model file is corrupt or a different version: sha256 " + actual +
-                            ", expected " + file.sha256 + " (download it again)");
-    }
-  }
-}
-
 cv::Size choose_input_size(const ModelSpec& spec, cv::Size requested) {
   if (requested.width == 0 && requested.height == 0) {
     return spec.input_size;
@@ -112,28 +96,16 @@ class DnnDetector final : public ObjectDetector {
         (settings.models_dir.empty() ? default_models_dir() : settings.models_dir) / spec_.name;
     const std::filesystem::path network_path = folder / spec_.network.name;
     const std::filesystem::path names_path = folder / spec_.class_names.name;
-    check_file(network_path, spec_.network, settings.verify_checksums);
-    check_file(names_path, spec_.class_names, settings.verify_checksums);
+    check_model_file(network_path, spec_.network, settings.verify_checksums);
+    check_model_file(names_path, spec_.class_names, settings.verify_checksums);
     std::filesystem::path config_path;
     if (spec_.config) {
       config_path = folder / spec_.config->name;
-      check_file(config_path, *spec_.config, settings.verify_checksums);
+      check_model_file(config_path, *spec_.config, settings.verify_checksums);
     }
     class_names_ = load_class_names(names_path);
 
-    try {
-      net_ = spec_.config ? cv::dnn::readNetFromDarknet(config_path.string(), network_path.string())
-                          : cv::dnn::readNetFromONNX(network_path.string());
-    } catch (const cv::Exception& exception) {
-      throw Error(network_path, "cv::dnn cannot read this model: " + std::string(exception.what()));
-    }
-    if (net_.empty()) {
-      throw Error(network_path, "cv::dnn read no layers from this model");
-    }
-    // Plain OpenCV kernels on the CPU: the only backend every target machine has, and the one
-    // whose numbers the tests and benchmarks were checked with.
-    net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
-    net_.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+    net_ = read_cpu_net(network_path, config_path);
     output_names_ = net_.getUnconnectedOutLayersNames();
 
     postprocess_.score_threshold = settings.score_threshold.value_or(spec_.default_score_threshold);
