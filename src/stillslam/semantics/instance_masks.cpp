@@ -7,6 +7,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "stillslam/semantics/coco_classes.hpp"
+#include "stillslam/semantics/portrait_segmenter.hpp"
+
 namespace stillslam {
 namespace {
 
@@ -142,6 +145,11 @@ void fill_unknown_runs(cv::Mat& mask, const cv::Mat& depth_roi, bool along_rows,
   }
 }
 
+// SINet knows people only; "body" (Yolo-Fastest's person model) and other spellings count.
+bool is_person(const Detection& detection) {
+  return canonical_coco_name(detection.class_name) == "person";
+}
+
 }  // namespace
 
 namespace {
@@ -249,7 +257,8 @@ void fuse_instance_mask(Detection& detection, cv::Mat segmentation, cv::Size ima
 }
 
 void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& depth,
-                           cv::Size image_size, const InstanceMaskSettings& settings) {
+                           cv::Size image_size, const InstanceMaskSettings& settings,
+                           const PortraitMasks& portrait) {
   const bool from_depth = settings.depth_masks && !depth.empty();
   // Near objects first: where boxes overlap (one person behind another), the farther box's
   // layer is voted by the core pixels the nearer objects' masks have not explained.
@@ -274,6 +283,8 @@ void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& de
       segmentation = detection.mask;
     } else if (from_depth) {
       segmentation = segment_depth_layer(depth, roi, settings.depth, claimed);
+    } else if (depth.empty() && portrait.segmenter != nullptr && is_person(detection)) {
+      segmentation = portrait.segmenter->segment(portrait.bgr, roi);
     }
     fuse_instance_mask(detection, std::move(segmentation), image_size, settings.fusion);
     if (from_depth && detection.has_mask()) {
