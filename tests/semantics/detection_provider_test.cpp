@@ -53,8 +53,11 @@ TEST(CarryForward, MovesABoxByItsImageVelocity) {
   later.box.x = 110;  // +10 px in 0.1 s
   const auto moved = carry_forward({later}, 1.1, {earlier}, 1.0, 1.15, {640, 480});
   ASSERT_EQ(moved.size(), 1U);
-  EXPECT_NEAR(moved[0].box.x, 115.0f, 1e-3);
-  EXPECT_NEAR(moved[0].box.y, 100.0f, 1e-3);
+  // Centre moved +5 px; widened by max(5, 2.5) px left and right, 5 px (5 %) up and down.
+  EXPECT_NEAR(moved[0].box.x, 115.0f - 5.0f, 1e-3);
+  EXPECT_NEAR(moved[0].box.width, 50.0f + 10.0f, 1e-3);
+  EXPECT_NEAR(moved[0].box.y, 100.0f - 5.0f, 1e-3);
+  EXPECT_NEAR(moved[0].box.height, 100.0f + 10.0f, 1e-3);
 }
 
 TEST(ThreadedDetection, UsesItsOwnFrameWhenTheNetworkIsFastEnough) {

@@ -1,6 +1,8 @@
 #include "stillslam/semantics/detection_provider.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "stillslam/util/stopwatch.hpp"
 
@@ -44,6 +46,13 @@ std::vector<Detection> carry_forward(const std::vector<Detection>& newest, doubl
                                     (match->box.y + match->box.height / 2))));
     detection.box.x += shift.x;
     detection.box.y += shift.y;
+    // The extrapolation is uncertain by about the motion itself: widen the box by it on each
+    // side (at least 5 % of the box), so the object is still inside while its mask is re-cut
+    // from the current depth.
+    const float grow_x = std::max(std::abs(shift.x), 0.05f * detection.box.width);
+    const float grow_y = std::max(std::abs(shift.y), 0.05f * detection.box.height);
+    detection.box = cv::Rect2f(detection.box.x - grow_x, detection.box.y - grow_y,
+                               detection.box.width + 2 * grow_x, detection.box.height + 2 * grow_y);
     if (detection.has_mask()) {
       // A mask is box-local over pixel_rect(box): shift it with a canvas of the old roi.
       const cv::Rect roi = pixel_rect(detection.box, image_size);

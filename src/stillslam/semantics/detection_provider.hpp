@@ -49,8 +49,9 @@ class InlineDetection final : public DetectionProvider {
 };
 
 // Boxes of `newest` (seen at newest_time) moved to `time` with the image velocity of the
-// same-class box in `previous` (seen at previous_time) that overlaps it most; unmatched boxes
-// stay put. Masks move with their boxes.
+// same-class box in `previous` (seen at previous_time) that overlaps it most, and widened on
+// each side by that motion (at least 5 % of the box); unmatched boxes stay put. Masks move
+// with their boxes.
 [[nodiscard]] std::vector<Detection> carry_forward(const std::vector<Detection>& newest,
                                                    double newest_time,
                                                    const std::vector<Detection>& previous,
