@@ -103,6 +103,33 @@ DepthRamp fit_depth_ramp(const cv::Mat& depth_roi, const cv::Rect& core, float l
   return {(sz - b * sv) / n, b};
 }
 
+// In the lowest part of the box the object stands on the floor, at the same depth as its feet.
+// The floor's depth changes much faster down the rows than an upright object's (the ramp):
+// pixels whose vertical depth slope departs from the ramp's by more than the noise are floor.
+void remove_floor_near_feet(cv::Mat& mask, const cv::Mat& depth_roi, const DepthRamp& ramp,
+                            const DepthMaskSettings& settings) {
+  const int step = settings.floor_slope_rows;
+  if (step <= 0 || settings.floor_rows_fraction <= 0.0) {
+    return;
+  }
+  const int first = static_cast<int>(mask.rows * (1.0 - settings.floor_rows_fraction));
+  for (int v = std::max(first, step); v + step < mask.rows; ++v) {
+    const float* above = depth_roi.ptr<float>(v - step);
+    const float* below = depth_roi.ptr<float>(v + step);
+    auto* out = mask.ptr<unsigned char>(v);
+    for (int u = 0; u < mask.cols; ++u) {
+      if (out[u] == 0 || !(above[u] > 0.0F) || !(below[u] > 0.0F)) {
+        continue;
+      }
+      const double slope_departure = (below[u] - above[u]) - 2.0 * step * ramp.b;
+      const double z = depth_roi.at<float>(v, u);
+      if (std::abs(slope_departure) > settings.floor_slope_relative * z) {
+        out[u] = 0;
+      }
+    }
+  }
+}
+
 struct ImageBorders {
   bool before = false;  // the box starts at the image's left (top) edge
   bool after = false;   // the box ends at the image's right (bottom) edge
@@ -197,6 +224,7 @@ cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
           (z > 0.0 && z >= centre - settings.front_m && z <= centre + settings.back_m) ? 255 : 0;
     }
   }
+  remove_floor_near_feet(mask, depth(box), ramp, settings);
   if (settings.close_radius_px > 0) {
     const int size = 2 * settings.close_radius_px + 1;
     const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {size, size});

@@ -28,6 +28,14 @@ struct DepthMaskSettings {
   // their own thickness, the feet nearer than the head.)
   int min_core_pixels = 30;  // fewer valid core depths: no mask (eq. 4 then keeps the box)
   int close_radius_px = 4;   // closes depth holes inside the silhouette (Kinect edge dropouts)
+  // Floor beside the feet: in the lowest floor_rows_fraction of the box, a pixel whose depth
+  // changes over +-floor_slope_rows rows by more than floor_slope_relative of its depth beyond
+  // the object's own ramp is floor, not object. 0 rows disables it. Measured on dynaug walking
+  // (keypoint precision / recall): off 0.842 / 0.971, 0.02 -> 0.850 / 0.968, 0.015 -> 0.852 /
+  // 0.967; walking_xyz seated man's mask IoU 0.765 -> 0.794.
+  double floor_rows_fraction = 0.3;
+  int floor_slope_rows = 3;
+  double floor_slope_relative = 0.015;
 };
 
 struct MaskFusionSettings {
