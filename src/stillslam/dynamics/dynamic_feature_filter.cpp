@@ -91,13 +91,11 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
       }
     }
     evidence = epipolar_.measure(grey, features, reference, judged);
-    result.has_fundamental = evidence.fundamental.has_value();
   }
   const double epsilon = settings_.epipolar.threshold_px;
   std::vector<bool> outlier(n, false);
   for (std::size_t i = 0; uses_epipolar && i < n; ++i) {
     if (evidence.measured(i)) {
-      ++result.epipolar_measured;
       // A keypoint found at pyramid level l is located to about scale^l pixels (ORB-SLAM's
       // per-level sigma), so ε is measured in its level's pixels.
       const int octave = features.keypoints[i].octave;
@@ -105,7 +103,6 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
                                      ? features.pyramid.scales()[octave]
                                      : 1.0;
       outlier[i] = evidence.distance[i] > epsilon * level_scale;
-      result.epipolar_outliers += outlier[i] ? 1 : 0;
     }
   }
   // Eq. 4 over the keypoints of a potentially dynamic region (its mask; the box without one).
@@ -158,7 +155,6 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
     case DynamicStrategy::mobility: {
       const MobilityDecision decision = decide_by_mobility(mask_mobility, settings_.mobility);
       result.dynamic = decision.dynamic;
-      result.mobility_threshold = decision.threshold;
       result.filtering_abandoned = decision.abandoned;
       for (std::size_t r = 0; r < regions.size(); ++r) {
         result.region_moving[r] =
@@ -179,7 +175,6 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
         }
       }
       const MobilityDecision decision = decide_by_mobility(mobility, settings_.mobility);
-      result.mobility_threshold = decision.threshold;
       result.filtering_abandoned = decision.abandoned;
       if (decision.abandoned) {
         std::fill(result.region_moving.begin(), result.region_moving.end(), false);

@@ -30,14 +30,10 @@
 namespace stillslam {
 
 struct DynamicClassification {
-  std::vector<bool> dynamic;        // per keypoint
-  std::vector<bool> region_moving;  // per region: judged moving in this frame
-  bool dynamic_frame = false;       // eq. 3
-  double mobility_threshold = 0.0;  // m_th of eq. 1 (mobility and combined)
-  bool filtering_abandoned = false;
-  bool has_fundamental = false;
-  int epipolar_measured = 0;
-  int epipolar_outliers = 0;
+  std::vector<bool> dynamic;         // per keypoint
+  std::vector<bool> region_moving;   // per region: judged moving in this frame
+  bool dynamic_frame = false;        // eq. 3
+  bool filtering_abandoned = false;  // eq. 1's m_th reached 1 (mobility and combined)
 
   [[nodiscard]] int dynamic_count() const;
 };
@@ -50,8 +46,6 @@ class DynamicFeatureFilter {
   // epipolar test, so frames must come in order.
   DynamicClassification classify(const cv::Mat& grey, const OrbFeatures& features,
                                  const std::vector<SemanticRegion>& regions);
-
-  [[nodiscard]] const DynamicsSettings& settings() const { return settings_; }
 
  private:
   DynamicsSettings settings_;

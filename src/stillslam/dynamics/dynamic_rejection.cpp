@@ -1,5 +1,7 @@
 #include "stillslam/dynamics/dynamic_rejection.hpp"
 
+#include <algorithm>
+
 #include <opencv2/imgproc.hpp>
 
 #include "stillslam/features/feature_subset.hpp"
@@ -38,31 +40,34 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
   outcome.regions = make_semantic_regions(std::move(detections), settings_.policy);
   outcome.classification = filter_.classify(image.grey, features, outcome.regions);
   const std::vector<bool>& dynamic = outcome.classification.dynamic;
-  std::vector<bool> keep(dynamic.size());
   for (std::size_t i = 0; i < dynamic.size(); ++i) {
-    keep[i] = !dynamic[i];
     if (dynamic[i]) {
       outcome.dynamic_pixels.push_back(features.keypoints[i].pt);
     }
   }
   outcome.semantics.dynamic_frame = outcome.classification.dynamic_frame;
-  outcome.semantics.rejected_keypoints = static_cast<int>(outcome.dynamic_pixels.size());
+  const bool reextract =
+      !outcome.dynamic_pixels.empty() && settings_.dynamics.reextract_radius_px > 0 &&
+      static_cast<double>(outcome.dynamic_pixels.size()) >=
+          settings_.dynamics.reextract_min_share * static_cast<double>(dynamic.size());
+  // The moving objects' image: the keyframe's record of a dynamic frame, and what the second
+  // extraction must avoid.
   cv::Mat moving;
-  if (outcome.semantics.dynamic_frame || !outcome.dynamic_pixels.empty()) {
+  if (outcome.semantics.dynamic_frame || reextract) {
     moving = dynamic_region_mask(outcome.regions, outcome.classification.region_moving,
                                  image.grey.size(), settings_.dynamics.mask_margin_px);
   }
   if (outcome.dynamic_pixels.empty()) {
     outcome.kept = std::move(features);
-  } else if (settings_.dynamics.reextract_radius_px > 0 &&
-             static_cast<double>(outcome.dynamic_pixels.size()) >=
-                 settings_.dynamics.reextract_min_share * static_cast<double>(dynamic.size())) {
+  } else if (reextract) {
     cv::Mat allowed = 255 - moving;
     for (const cv::Point2f& pixel : outcome.dynamic_pixels) {
       cv::circle(allowed, pixel, settings_.dynamics.reextract_radius_px, cv::Scalar(0), cv::FILLED);
     }
     outcome.kept = extract(allowed);
   } else {
+    std::vector<bool> keep(dynamic.size());
+    std::transform(dynamic.begin(), dynamic.end(), keep.begin(), [](bool d) { return !d; });
     outcome.kept = select_features(features, keep);
   }
   if (outcome.semantics.dynamic_frame) {

@@ -54,8 +54,6 @@ class DynamicRejection {
   RejectionOutcome process(const RgbdFrame& image, OrbFeatures features,
                            const FeatureExtraction& extract);
 
-  [[nodiscard]] const DynamicRejectionSettings& settings() const { return settings_; }
-
  private:
   DynamicRejectionSettings settings_;
   std::unique_ptr<DetectionProvider> detections_;

@@ -15,9 +15,8 @@ enum class DynamicStrategy {
                     // regions are judged whole by eq. 4
   mobility,         // lightweight substation vSLAM: points in masks of classes whose mobility
                     // exceeds the adaptive threshold m_th (eq. 1) are dropped
-  combined,         // ours: masks of dynamic classes by eq. 1, the rest of their boxes by the
-                    // epipolar test, potentially dynamic regions by eq. 4 (see
-                    // dynamic_feature_filter.hpp)
+  combined,         // ours: masks of dynamic classes by eq. 1, potentially dynamic regions by
+                    // the epipolar test and eq. 4 (see dynamic_feature_filter.hpp)
 };
 
 std::string_view to_string(DynamicStrategy strategy);
@@ -65,14 +64,14 @@ struct DynamicsSettings {
   // disc of this radius around every other rejected keypoint), so the frame spends its whole
   // feature budget on the still scene; 0 keeps the first extraction's survivors only.
   int reextract_radius_px = 8;
+  // ... but only when at least this share of the keypoints was rejected: below it the
+  // survivors are enough and a second extraction would only cost time.
+  double reextract_min_share = 0.1;
   // A keypoint within this distance of a mask is inside it: ORB corners sit on a person's
   // outline, and depth edges a pixel or two off the colour edge. On dynaug walking, keypoint
   // recall against the ground-truth masks was 0.91 / 0.94 / 0.97 with 0 / 1 / 2 px, precision
   // 0.84 / 0.86 / 0.84.
   int mask_margin_px = 2;
-  // ... but only when at least this share of the keypoints was rejected: below it the
-  // survivors are enough and a second extraction would only cost time.
-  double reextract_min_share = 0.1;
   EpipolarCheckSettings epipolar;
   RegionStateSettings region_state;
   MobilitySettings mobility;

@@ -19,7 +19,6 @@ class KeyFrame;
 struct FrameSemantics {
   bool dynamic_frame = false;
   cv::Mat dynamic_mask;  // CV_8U, 255 = a moving object; shared, never written after the frame
-  int rejected_keypoints = 0;
 };
 
 // Per-keypoint measurements shared by frames and keyframes.

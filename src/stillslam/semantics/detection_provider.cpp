@@ -109,7 +109,6 @@ void ThreadedDetection::run() {
 }
 
 FrameDetections ThreadedDetection::detections_for(const cv::Mat& colour, double timestamp) {
-  const Stopwatch clock;
   std::unique_lock lock(mutex_);
   // An idle thread starts on this frame at once; a busy one only after its current frame.
   const bool starts_now = !busy_;
@@ -122,7 +121,6 @@ FrameDetections ThreadedDetection::detections_for(const cv::Mat& colour, double 
                       [&] { return newest_.has_value() && newest_->timestamp >= timestamp; });
   }
   FrameDetections result;
-  result.wait_ms = clock.elapsed_ms();
   if (!newest_) {
     return result;  // nothing detected yet: the first frames go without
   }

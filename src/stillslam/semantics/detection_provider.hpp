@@ -25,7 +25,6 @@ struct FrameDetections {
   double source_timestamp = 0.0;  // the frame the detector actually saw
   bool own_frame = true;          // false: carried forward from an earlier frame
   double detect_ms = 0.0;         // the network's time on source frame (0 when reused)
-  double wait_ms = 0.0;           // how long tracking waited for it
 };
 
 class DetectionProvider {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <tuple>
 
 #include <opencv2/imgproc.hpp>
 
@@ -68,9 +69,6 @@ std::optional<float> dominant_near_depth(const cv::Mat& depth, const cv::Rect& c
   return *middle;
 }
 
-// Short runs of pixels without depth that bridge two parts of the object along a row (column),
-// or continue it to the image border: Kinect depth is missing at silhouettes and in the
-// registration margin at the image border, where the colour still shows the object.
 // The object's depth as a ramp along the image rows, z(v) = a + b v, fitted by least squares
 // to the core pixels of its layer: an upright object seen from above or below is nearer at one
 // end (a standing person's feet are nearer a downward-looking camera than the head).
@@ -135,6 +133,9 @@ struct ImageBorders {
   bool after = false;   // the box ends at the image's right (bottom) edge
 };
 
+// Short runs of pixels without depth that bridge two parts of the object along a row (column),
+// or continue it to the image border: Kinect depth is missing at silhouettes and in the
+// registration margin at the image border, where the colour still shows the object.
 void fill_unknown_runs(cv::Mat& mask, const cv::Mat& depth_roi, bool along_rows,
                        ImageBorders borders) {
   // Longer runs are background out of the sensor's range, not a dropout.
@@ -177,42 +178,25 @@ bool is_person(const Detection& detection) {
   return canonical_coco_name(detection.class_name) == "person";
 }
 
-}  // namespace
-
-namespace {
-
 cv::Rect core_of(const cv::Rect& box, const DepthMaskSettings& settings) {
   const int core_w = std::max(1, static_cast<int>(box.width * settings.core_fraction));
   const int core_h = std::max(1, static_cast<int>(box.height * settings.core_fraction));
   return {box.x + (box.width - core_w) / 2, box.y + (box.height - core_h) / 2, core_w, core_h};
 }
 
-std::optional<float> box_layer_depth(const cv::Mat& depth, const cv::Rect& roi,
-                                     const DepthMaskSettings& settings) {
-  const cv::Rect box = roi & cv::Rect(0, 0, depth.cols, depth.rows);
-  if (box.empty() || depth.type() != CV_32FC1) {
-    return std::nullopt;
-  }
-  return dominant_near_depth(depth, core_of(box, settings), settings, {});
+// The part of `roi` inside the depth image, empty when there is none (or no metric depth).
+cv::Rect depth_box(const cv::Mat& depth, const cv::Rect& roi) {
+  return depth.type() == CV_32FC1 ? roi & cv::Rect(0, 0, depth.cols, depth.rows) : cv::Rect();
 }
 
-}  // namespace
-
-cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
-                            const DepthMaskSettings& settings, const cv::Mat& claimed) {
-  const cv::Rect box = roi & cv::Rect(0, 0, depth.cols, depth.rows);
-  if (box.empty() || depth.type() != CV_32FC1) {
-    return {};
-  }
-  const cv::Rect core = core_of(box, settings);
-  const std::optional<float> layer = dominant_near_depth(depth, core, settings, claimed);
-  if (!layer) {
-    return {};
-  }
-  const auto low = static_cast<float>(*layer - settings.front_m);
-  const auto high = static_cast<float>(*layer + settings.back_m);
-  const cv::Rect local_core = core - box.tl();
-  const DepthRamp ramp = fit_depth_ramp(depth(box), local_core, *layer, low, high);
+// The mask of the object whose layer lies at depth `layer` in `box` (see segment_depth_layer).
+cv::Mat segment_layer(const cv::Mat& depth, const cv::Rect& box, float layer,
+                      const DepthMaskSettings& settings) {
+  const auto low = static_cast<float>(layer - settings.front_m);
+  const auto high = static_cast<float>(layer + settings.back_m);
+  const cv::Mat depth_roi = depth(box);
+  const cv::Rect local_core = core_of(box, settings) - box.tl();
+  const DepthRamp ramp = fit_depth_ramp(depth_roi, local_core, layer, low, high);
   cv::Mat mask(box.size(), CV_8U, cv::Scalar(0));
   for (int v = 0; v < box.height; ++v) {
     const float* row = depth.ptr<float>(box.y + v);
@@ -224,7 +208,7 @@ cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
           (z > 0.0 && z >= centre - settings.front_m && z <= centre + settings.back_m) ? 255 : 0;
     }
   }
-  remove_floor_near_feet(mask, depth(box), ramp, settings);
+  remove_floor_near_feet(mask, depth_roi, ramp, settings);
   if (settings.close_radius_px > 0) {
     const int size = 2 * settings.close_radius_px + 1;
     const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {size, size});
@@ -232,7 +216,6 @@ cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
                      cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
     cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, kernel);
   }
-  const cv::Mat depth_roi = depth(box);
   fill_unknown_runs(mask, depth_roi, true, {box.x == 0, box.x + box.width == depth.cols});
   fill_unknown_runs(mask, depth_roi, false, {box.y == 0, box.y + box.height == depth.rows});
   // The object is what touches the core; other pixels at the same depth (a table edge beside a
@@ -266,6 +249,19 @@ cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
   return mask;
 }
 
+}  // namespace
+
+cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
+                            const DepthMaskSettings& settings, const cv::Mat& claimed) {
+  const cv::Rect box = depth_box(depth, roi);
+  if (box.empty()) {
+    return {};
+  }
+  const std::optional<float> layer =
+      dominant_near_depth(depth, core_of(box, settings), settings, claimed);
+  return layer ? segment_layer(depth, box, *layer, settings) : cv::Mat();
+}
+
 void fuse_instance_mask(Detection& detection, cv::Mat segmentation, cv::Size image_size,
                         const MaskFusionSettings& settings) {
   const cv::Rect roi = pixel_rect(detection.box, image_size);
@@ -290,27 +286,47 @@ void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& de
   const bool from_depth = settings.depth_masks && !depth.empty();
   // Near objects first: where boxes overlap (one person behind another), the farther box's
   // layer is voted by the core pixels the nearer objects' masks have not explained.
-  std::vector<std::pair<float, std::size_t>> order;
+  struct Pending {
+    float layer_depth = 0.0F;  // 0 without a depth layer (model masks, no depth): first
+    std::size_t index = 0;
+    std::optional<float> layer;
+    cv::Rect box;  // in the depth image
+  };
+  std::vector<Pending> order;
   for (std::size_t i = 0; i < detections.size(); ++i) {
-    const std::optional<float> z =
-        from_depth && !detections[i].has_mask()
-            ? box_layer_depth(depth, pixel_rect(detections[i].box, image_size), settings.depth)
-            : std::nullopt;
-    order.emplace_back(z.value_or(0.0F), i);
+    Pending pending{0.0F, i, std::nullopt, {}};
+    if (from_depth && !detections[i].has_mask()) {
+      pending.box = depth_box(depth, pixel_rect(detections[i].box, image_size));
+      if (!pending.box.empty()) {
+        pending.layer =
+            dominant_near_depth(depth, core_of(pending.box, settings.depth), settings.depth, {});
+      }
+      pending.layer_depth = pending.layer.value_or(0.0F);
+    }
+    order.push_back(pending);
   }
-  std::sort(order.begin(), order.end());
+  std::sort(order.begin(), order.end(), [](const Pending& a, const Pending& b) {
+    return std::tie(a.layer_depth, a.index) < std::tie(b.layer_depth, b.index);
+  });
   cv::Mat claimed;
   if (from_depth) {
     claimed = cv::Mat::zeros(depth.size(), CV_8U);
   }
-  for (const auto& [z, i] : order) {
-    Detection& detection = detections[i];
+  for (Pending& pending : order) {
+    Detection& detection = detections[pending.index];
     cv::Mat segmentation;
     const cv::Rect roi = pixel_rect(detection.box, image_size);
     if (detection.has_mask()) {
       segmentation = detection.mask;
-    } else if (from_depth) {
-      segmentation = segment_depth_layer(depth, roi, settings.depth, claimed);
+    } else if (from_depth && pending.layer) {
+      // Only a core that nearer masks reach needs its layer voted again without them.
+      const cv::Rect core = core_of(pending.box, settings.depth);
+      if (cv::countNonZero(claimed(core)) > 0) {
+        pending.layer = dominant_near_depth(depth, core, settings.depth, claimed);
+      }
+      if (pending.layer) {
+        segmentation = segment_layer(depth, pending.box, *pending.layer, settings.depth);
+      }
     } else if (depth.empty() && portrait.segmenter != nullptr && is_person(detection)) {
       segmentation = portrait.segmenter->segment(portrait.bgr, roi);
     }
