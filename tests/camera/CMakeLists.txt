@@ -1,1 +1,3 @@
-# tests of camera/ are added as they land
+stillslam_add_test(camera_tests unit
+  depth_registration_test.cpp
+  pinhole_camera_test.cpp)

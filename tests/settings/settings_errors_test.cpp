@@ -95,7 +95,12 @@ INSTANTIATE_TEST_SUITE_P(
                        "key 'RgbdOdometry.maxDepth' = 4 must be above 'RgbdOdometry.minDepth' = 5"},
         BrokenSettings{"percent_over", "Camera.fps",
                        "Camera.fps: 30\nRgbdOdometry.maxPointsPartPercent: 101",
-                       "key 'RgbdOdometry.maxPointsPartPercent' must be in 1..100"}),
+                       "key 'RgbdOdometry.maxPointsPartPercent' must be in 1..100"},
+        BrokenSettings{"depth_camera_without_fy", "Camera.fps",
+                       "Camera.fps: 30\nDepthCamera.fx: 585.0",
+                       "key 'DepthCamera.fy' must be > 0 when 'DepthCamera.fx' = 585"},
+        BrokenSettings{"negative_depth_focal", "Camera.fps",
+                       "Camera.fps: 30\nDepthCamera.fx: -585.0", "must be >= 0"}),
     [](const auto& info) { return info.param.name; });
 
 INSTANTIATE_TEST_SUITE_P(

@@ -2,6 +2,15 @@
 
 namespace stillslam {
 
+Eigen::Vector2d RadialTangentialDistortion::distort(const Eigen::Vector2d& normalised) const {
+  const double x = normalised.x();
+  const double y = normalised.y();
+  const double r2 = x * x + y * y;
+  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+  return {x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x),
+          y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y};
+}
+
 cv::Mat RadialTangentialDistortion::as_cv() const {
   return (cv::Mat_<double>(1, 5) << k1, k2, p1, p2, k3);
 }

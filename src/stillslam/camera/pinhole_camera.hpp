@@ -19,6 +19,8 @@ struct RadialTangentialDistortion {
   }
   // In OpenCV's order (k1, k2, p1, p2, k3), 1x5 CV_64F.
   [[nodiscard]] cv::Mat as_cv() const;
+  // Brown–Conrady applied to normalised (ideal) image coordinates, as cv::projectPoints does.
+  [[nodiscard]] Eigen::Vector2d distort(const Eigen::Vector2d& normalised) const;
 };
 
 class PinholeCamera {

@@ -14,7 +14,6 @@ using namespace setting_keys;  // NOLINT(google-build-using-namespace): the tabl
 
 constexpr Rule<double> kOpenUnitInterval{[](double x) { return x > 0.0 && x < 1.0; },
                                          "must be in (0, 1)"};
-constexpr Rule<double> kNonNegativeReal{[](double x) { return x >= 0.0; }, "must be >= 0"};
 constexpr Rule<double> kSigmoidRange{[](double x) { return x >= 0.5 && x < 1.0; },
                                      "must be in [0.5, 1): eq. 4 gives T > 0.5"};
 

@@ -23,6 +23,7 @@ struct Rule {
 
 inline constexpr Rule<double> kAnyReal{[](double) { return true; }, ""};
 inline constexpr Rule<double> kPositive{[](double x) { return x > 0.0; }, "must be > 0"};
+inline constexpr Rule<double> kNonNegativeReal{[](double x) { return x >= 0.0; }, "must be >= 0"};
 inline constexpr Rule<double> kGreaterThanOne{[](double x) { return x > 1.0; }, "must be > 1"};
 inline constexpr Rule<std::int64_t> kAtLeastOne{[](std::int64_t x) { return x >= 1; },
                                                 "must be >= 1"};

@@ -125,6 +125,12 @@ void validate_together(const Settings& s, const std::string& where) {
                     "'ORBextractor.iniThFAST' = {}",
                     where, s.orb.min_th_fast, s.orb.ini_th_fast));
   }
+  if (s.depth.depth_camera.enabled() && !(s.depth.depth_camera.fy > 0.0)) {
+    throw Error(
+        fmt::format("{}: key 'DepthCamera.fy' must be > 0 when 'DepthCamera.fx' = {} "
+                    "asks for depth-to-colour registration",
+                    where, s.depth.depth_camera.fx));
+  }
   if (s.rgbd_odometry.max_depth <= s.rgbd_odometry.min_depth) {
     throw Error(
         fmt::format("{}: key 'RgbdOdometry.maxDepth' = {} must be above "

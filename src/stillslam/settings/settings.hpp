@@ -31,9 +31,25 @@ struct CameraSettings {
   bool colour_order_rgb = true;  // Camera.RGB: 1 = images are RGB, 0 = BGR (ORB-SLAM's meaning)
 };
 
+// DepthCamera.*: the depth camera of a sensor whose depth images are not registered to colour
+// (7-Scenes, raw Kinect v1). fx = 0 (the default) means the depth is already registered, as in
+// TUM RGB-D, Bonn and every ORB-SLAM settings file.
+struct DepthCameraSettings {
+  double fx = 0.0;  // DepthCamera.fx (pixels); 0 = registered depth
+  double fy = 0.0;  // DepthCamera.fy
+  double cx = 0.0;  // DepthCamera.cx
+  double cy = 0.0;  // DepthCamera.cy
+  // DepthCamera.tx ty tz (m) and rx ry rz (rotation vector, rad): p_colour = R p_depth + t.
+  double tx = 0.0, ty = 0.0, tz = 0.0;
+  double rx = 0.0, ry = 0.0, rz = 0.0;
+
+  [[nodiscard]] bool enabled() const { return fx > 0.0; }
+};
+
 struct DepthSettings {
   double depth_map_factor = 5000.0;  // DepthMapFactor: raw 16-bit value / factor = metres
   double th_depth = 40.0;            // ThDepth: close/far point threshold in baselines
+  DepthCameraSettings depth_camera;
 };
 
 // Which tracker drives `stillslam run`.

@@ -224,6 +224,38 @@ std::vector<SettingKey> make_keys() {
       "DepthMapFactor", {"RGBD.DepthMapFactor"},
       "raw 16-bit depth / factor = metres (TUM, Bonn 5000; 7-Scenes 1000), > 0", kPositive,
       [](auto& s) -> auto& { return s.depth.depth_map_factor; }));
+  struct DepthCameraKey {
+    const char* field;
+    const char* help;
+    Rule<double> rule;
+    double DepthCameraSettings::*member;
+  };
+  using DC = DepthCameraSettings;
+  const std::array depth_camera_keys = {
+      DepthCameraKey{"fx",
+                     "depth camera focal length x (pixels) when depth is not registered to "
+                     "colour (7-Scenes, raw Kinect v1); 0 = depth already registered (default)",
+                     kNonNegativeReal, &DC::fx},
+      DepthCameraKey{"fy", "depth camera focal length y (pixels), > 0 when DepthCamera.fx is",
+                     kNonNegativeReal, &DC::fy},
+      DepthCameraKey{"cx", "depth camera principal point x (pixels)", kAnyReal, &DC::cx},
+      DepthCameraKey{"cy", "depth camera principal point y (pixels)", kAnyReal, &DC::cy},
+      DepthCameraKey{"tx", "depth camera origin in the colour camera frame, x (m)", kAnyReal,
+                     &DC::tx},
+      DepthCameraKey{"ty", "depth camera origin in the colour camera frame, y (m)", kAnyReal,
+                     &DC::ty},
+      DepthCameraKey{"tz", "depth camera origin in the colour camera frame, z (m)", kAnyReal,
+                     &DC::tz},
+      DepthCameraKey{"rx", "depth-to-colour rotation vector, x (rad)", kAnyReal, &DC::rx},
+      DepthCameraKey{"ry", "depth-to-colour rotation vector, y (rad)", kAnyReal, &DC::ry},
+      DepthCameraKey{"rz", "depth-to-colour rotation vector, z (rad)", kAnyReal, &DC::rz}};
+  for (const DepthCameraKey& key : depth_camera_keys) {
+    keys.push_back(real_key(
+        std::string("DepthCamera.") + key.field, {}, key.help,
+        key.rule, [member = key.member](auto& s) -> auto& {
+          return s.depth.depth_camera.*member;
+        }));
+  }
   keys.push_back(real_key(
       "ThDepth", {"Stereo.ThDepth"},
       "close/far point threshold in baselines (depth < ThDepth * bf / fx is "

@@ -23,6 +23,13 @@ std::unique_ptr<DetectionProvider> make_detection_provider(std::unique_ptr<Objec
                                              settings.rejection.detector.wait_budget_ms);
 }
 
+std::optional<DepthRegistration> make_depth_registration(const CameraRig& rig) {
+  if (!rig.depth_camera) {
+    return std::nullopt;
+  }
+  return DepthRegistration(*rig.depth_camera, rig.camera);
+}
+
 }  // namespace
 
 class SlamSystem::Impl {
@@ -33,6 +40,7 @@ class SlamSystem::Impl {
         vocabulary_(std::move(vocabulary)),
         database_(vocabulary_->word_count()),
         frame_builder_(rig, settings_.orb, settings_.tracking.depth),
+        depth_registration_(make_depth_registration(*rig)),
         rejection_(settings_.rejection, rig->camera,
                    make_detection_provider(std::move(detector), settings_)),
         mapper_(map_, database_, settings_.mapping),
@@ -54,9 +62,18 @@ class SlamSystem::Impl {
     tracker_ = std::make_unique<Tracker>(map_, database_, *vocabulary_, *sink_, settings_.tracking);
   }
 
-  TrackingResult track(const RgbdFrame& image) {
+  TrackingResult track(const RgbdFrame& input) {
     TrackingResult result;
     Stopwatch clock;
+    // Everything downstream (keypoint depth, depth masks) reads depth in the colour grid.
+    RgbdFrame registered;
+    if (depth_registration_ && !input.depth.empty()) {
+      registered = input;
+      registered.depth = depth_registration_->register_to_colour(input.depth);
+      result.stage_times.push_back({"registration", clock.elapsed_ms()});
+      clock.restart();
+    }
+    const RgbdFrame& image = depth_registration_ && !input.depth.empty() ? registered : input;
     OrbFeatures features = frame_builder_.extract(image);
     result.stage_times.push_back({"features", clock.elapsed_ms()});
 
@@ -154,6 +171,7 @@ class SlamSystem::Impl {
   Map map_;
   KeyframeDatabase database_;
   FrameBuilder frame_builder_;
+  std::optional<DepthRegistration> depth_registration_;
   DynamicRejection rejection_;
   LocalMapper mapper_;
   LoopCloser loop_closer_;

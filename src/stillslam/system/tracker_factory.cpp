@@ -29,6 +29,13 @@ std::shared_ptr<const CameraRig> make_rgbd_rig(const Settings& settings) {
   // ORB-SLAM2: a point is close when its depth is below ThDepth baselines.
   rig->close_depth = settings.camera.bf / settings.camera.camera.fx() * settings.depth.th_depth;
   rig->depth_map_factor = settings.depth.depth_map_factor;
+  if (const DepthCameraSettings& d = settings.depth.depth_camera; d.enabled()) {
+    const auto& colour = settings.camera.camera;
+    const Eigen::Vector3d rotation_vector(d.rx, d.ry, d.rz);
+    rig->depth_camera = DepthCameraCalibration{
+        PinholeCamera(d.fx, d.fy, d.cx, d.cy, colour.width(), colour.height()),
+        SE3(so3_exp(rotation_vector), Eigen::Vector3d(d.tx, d.ty, d.tz))};
+  }
   return rig;
 }
 
