@@ -5,6 +5,7 @@ add_library(stillslam_test_support INTERFACE)
 target_include_directories(stillslam_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(stillslam_test_support INTERFACE
   STILLSLAM_SHARED_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/../shared"
+  STILLSLAM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   STILLSLAM_CLI_PATH="$<TARGET_FILE:stillslam_cli>")
 
 # stillslam_add_test(NAME LABEL SOURCES...): one GoogleTest executable per pipeline stage.

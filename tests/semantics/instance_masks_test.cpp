@@ -37,6 +37,30 @@ TEST(DepthLayerMask, SeparatesAPersonFromTheWallBehindHim) {
   EXPECT_GT(mask_iou(full_image_mask(detections[0], depth.size()), truth), 0.97);
 }
 
+TEST(DepthLayerMask, DropsAChairBaseSpreadAtTheFeetButKeepsAFootSteppingForward) {
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(5.0F));  // far wall
+  cv::Mat person(480, 640, CV_8U, cv::Scalar(0));
+  cv::rectangle(person, cv::Rect(290, 80, 60, 300), cv::Scalar(255), cv::FILLED);  // body, legs
+  cv::rectangle(person, cv::Rect(350, 365, 25, 15), cv::Scalar(255), cv::FILLED);  // a foot
+  depth.setTo(2.0F, person);
+  // A chair's star base at the person's depth, 14 rows tall, across the whole box.
+  const cv::Rect base(240, 384, 160, 14);
+  depth(base).setTo(2.0F);
+  Detection detection;
+  detection.class_name = "person";
+  detection.box = cv::Rect2f(240, 75, 160, 325);
+  std::vector<Detection> detections{detection};
+  attach_instance_masks(detections, depth, depth.size(), InstanceMaskSettings{});
+  ASSERT_TRUE(detections[0].has_mask());
+  const cv::Mat mask = full_image_mask(detections[0], depth.size());
+  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(240, 386, 40, 10))), 0) << "base left of the legs";
+  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(380, 386, 20, 10))), 0) << "base right of the foot";
+  // The foot's lowest rows meet the jump to the far wall, which the floor-slope test takes as
+  // floor (as it does for the legs' last rows); above them the foot is kept whole.
+  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(352, 368, 20, 8))), 160) << "the foot";
+  EXPECT_GT(mask_iou(mask, person), 0.9);
+}
+
 TEST(MaskFusion, KeepsTheBoxWhenTheSegmentationCoversTooLittleOfIt) {
   Detection detection;
   detection.box = cv::Rect2f(0, 0, 100, 100);
@@ -83,9 +107,7 @@ TEST(DepthLayerMask, MatchesTheHandCheckedMasksOfBothPeopleInWalkingXyz) {
       best = std::max(best, mask_iou(full_image_mask(person, colour.size()), truth));
     }
     std::cout << "[ mask IoU ] " << name << ": " << best << "\n";
-    // wxyz_p0's reference also holds the seat and back of his chair, which a person mask
-    // rightly leaves out (measured 0.79 against it); the standing man's reference is his alone.
-    EXPECT_GE(best, std::string(name) == "wxyz_p0" ? 0.75 : 0.8) << name;
+    EXPECT_GE(best, 0.8) << name;
   }
 }
 

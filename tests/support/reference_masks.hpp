@@ -38,11 +38,10 @@ inline cv::Mat full_image_mask(const Detection& detection, cv::Size size) {
   return mask;
 }
 
-// Sprite `name`'s alpha (>= 128) placed at its sidecar's crop_xyxy top-left: the person's mask
-// in the source frame. wxyz_p1 is the standing man; wxyz_p0 the sitting man together with the
-// seat and back of his chair. Empty (with a test failure) when the sprite cannot be read.
-inline cv::Mat reference_mask(const std::filesystem::path& sprites, const std::string& name,
-                              cv::Size frame_size) {
+// Sprite `name`'s alpha (>= 128) placed at its sidecar's crop_xyxy top-left: the person's cut
+// in the source frame. Empty (with a test failure) when the sprite cannot be read.
+inline cv::Mat sprite_mask(const std::filesystem::path& sprites, const std::string& name,
+                           cv::Size frame_size) {
   std::ifstream sidecar(sprites / (name + ".json"));
   const auto meta = nlohmann::json::parse(sidecar);
   const cv::Mat sprite = cv::imread((sprites / (name + ".png")).string(), cv::IMREAD_UNCHANGED);
@@ -57,6 +56,24 @@ inline cv::Mat reference_mask(const std::filesystem::path& sprites, const std::s
   const int y0 = meta["crop_xyxy"][1];
   truth(cv::Rect(x0, y0, alpha.cols, alpha.rows)).setTo(255, alpha >= 128);
   return truth;
+}
+
+// The hand-checked mask of person `name` in the walking_xyz frame: wxyz_p1 (the standing man) is
+// his sprite's cut; wxyz_p0 (the seated man) is the fixture made from his sprite without the
+// chair it holds and with the far lower leg it misses (tests/semantics/fixtures/README.md).
+inline cv::Mat reference_mask(const std::filesystem::path& sprites, const std::string& name,
+                              cv::Size frame_size) {
+  if (name == "wxyz_p0") {
+    const std::filesystem::path fixture = std::filesystem::path(STILLSLAM_TESTS_DIR) /
+                                          "semantics/fixtures/walking_xyz_seated_man_mask.png";
+    cv::Mat mask = cv::imread(fixture.string(), cv::IMREAD_GRAYSCALE);
+    if (mask.size() != frame_size) {
+      ADD_FAILURE() << fixture << ": missing or not " << frame_size;
+      return {};
+    }
+    return mask >= 128;
+  }
+  return sprite_mask(sprites, name, frame_size);
 }
 
 }  // namespace stillslam::test

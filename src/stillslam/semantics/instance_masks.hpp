@@ -32,10 +32,19 @@ struct DepthMaskSettings {
   // changes over +-floor_slope_rows rows by more than floor_slope_relative of its depth beyond
   // the object's own ramp is floor, not object. 0 rows disables it. Measured on dynaug walking
   // (keypoint precision / recall): off 0.842 / 0.971, 0.02 -> 0.850 / 0.968, 0.015 -> 0.852 /
-  // 0.967; walking_xyz seated man's mask IoU 0.765 -> 0.794.
+  // 0.967; walking_xyz seated man's mask IoU 0.765 -> 0.794 (his sprite, chair included).
   double floor_rows_fraction = 0.3;
   int floor_slope_rows = 3;
   double floor_slope_relative = 0.015;
+  // In the same rows an upright object reaches the floor in vertical structures (legs, a bin's
+  // side). What a vertical opening of floor_min_vertical_run of the box height removes there is
+  // dropped where one piece of it is wider than floor_strip_min_width of the box: floor, a rug,
+  // a chair's base at the feet's depth; a foot stepping forward is narrower. 0 disables it.
+  // walking_xyz seated man's mask IoU 0.794 -> 0.835 (person-only fixture); dynaug walking
+  // keypoint precision / recall 0.852 / 0.967 -> 0.874 / 0.968 (without the width test, the
+  // opening alone: 0.900 / 0.938, and Bonn crowd's ATE 0.021 -> 0.037 m).
+  double floor_min_vertical_run = 0.06;
+  double floor_strip_min_width = 0.4;
 };
 
 struct MaskFusionSettings {
