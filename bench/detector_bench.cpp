@@ -83,9 +83,10 @@ void register_all() {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
-  // 416x320 keeps the frame's 4:3 aspect: the same scale as 416x416 without the padding rows.
-  benchmark::RegisterBenchmark("detect_640x480/yolox_nano@416x320", detect_frame,
-                               std::string("yolox_nano"), cv::Size(416, 320), 0)
+  // The default trims the letterbox's padding (416x320 for a 640x480 frame); an explicit size is
+  // used as given, so this is the untrimmed 416x416 letterbox.
+  benchmark::RegisterBenchmark("detect_640x480/yolox_nano@416x416_untrimmed", detect_frame,
+                               std::string("yolox_nano"), cv::Size(416, 416), 0)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
   benchmark::RegisterBenchmark("detect_640x480/yolox_nano/opencv_threads:1", detect_frame,

@@ -31,6 +31,21 @@ TEST(ImageTransform, CentredLetterboxSplitsThePadding) {
   expect_round_trip(t);
 }
 
+TEST(ImageTransform, TrimmedLetterboxKeepsTheNativeScaleAndPadsOnlyToTheStride) {
+  EXPECT_EQ(trimmed_letterbox_size({640, 480}, {416, 416}), cv::Size(416, 320));   // 416 x 312
+  EXPECT_EQ(trimmed_letterbox_size({810, 1080}, {416, 416}), cv::Size(320, 416));  // 312 x 416
+  EXPECT_EQ(trimmed_letterbox_size({1280, 720}, {640, 640}), cv::Size(640, 384));  // 640 x 360
+  EXPECT_EQ(trimmed_letterbox_size({500, 500}, {416, 416}), cv::Size(416, 416));
+  EXPECT_EQ(trimmed_letterbox_size({640, 384}, {640, 640}), cv::Size(640, 384));  // exact
+  // The trimmed input scales the image as the native letterbox does.
+  const ImageTransform native =
+      make_image_transform(ResizeMode::letterbox_top_left, {640, 480}, {416, 416});
+  const ImageTransform trimmed = make_image_transform(
+      ResizeMode::letterbox_top_left, {640, 480}, trimmed_letterbox_size({640, 480}, {416, 416}));
+  EXPECT_FLOAT_EQ(trimmed.scale_x, native.scale_x);
+  EXPECT_FLOAT_EQ(trimmed.scale_y, native.scale_y);
+}
+
 TEST(ImageTransform, StretchScalesEachAxis) {
   const auto t = make_image_transform(ResizeMode::stretch, {640, 480}, {320, 320});
   EXPECT_FLOAT_EQ(t.scale_x, 0.5f);

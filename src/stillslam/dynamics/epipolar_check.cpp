@@ -13,7 +13,7 @@ namespace stillslam {
 namespace {
 
 // F needs a few hundred well-spread correspondences at most; more only costs time.
-constexpr std::size_t kMaxReferencePoints = 400;
+constexpr std::size_t kMaxReferencePoints = 200;
 
 }  // namespace
 

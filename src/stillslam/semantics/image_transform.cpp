@@ -68,4 +68,16 @@ cv::Mat make_input_blob(const cv::Mat& bgr, const ImageTransform& transform,
                                 format.swap_rb, false, CV_32F);
 }
 
+cv::Size trimmed_letterbox_size(cv::Size image, cv::Size native) {
+  const double scale = std::min(static_cast<double>(native.width) / image.width,
+                                static_cast<double>(native.height) / image.height);
+  const auto round_up = [](double length, int limit) {
+    constexpr int kStride = 32;
+    const int rounded = static_cast<int>(std::ceil(std::round(length) / kStride)) * kStride;
+    return std::min(rounded, limit);
+  };
+  return {round_up(image.width * scale, native.width),
+          round_up(image.height * scale, native.height)};
+}
+
 }  // namespace stillslam

@@ -38,6 +38,11 @@ struct ImageTransform {
 
 ImageTransform make_image_transform(ResizeMode mode, cv::Size image_size, cv::Size input_size);
 
+// The letterbox input of a `native`-sized network for `image` with the padding beyond the next
+// multiple of 32 (the largest stride) trimmed: the image keeps the scale `native` gives it
+// (640x480 into 416x416: 416x320).
+cv::Size trimmed_letterbox_size(cv::Size image, cv::Size native);
+
 // The NCHW float blob for `bgr` (CV_8UC3) under `transform` and `format`.
 cv::Mat make_input_blob(const cv::Mat& bgr, const ImageTransform& transform,
                         const InputFormat& format);

@@ -88,10 +88,17 @@ cv::Size choose_input_size(const ModelSpec& spec, cv::Size requested) {
   return requested;
 }
 
+bool is_letterbox(ResizeMode mode) {
+  return mode == ResizeMode::letterbox_top_left || mode == ResizeMode::letterbox_centered;
+}
+
 class DnnDetector final : public ObjectDetector {
  public:
   DnnDetector(ModelSpec spec, const DetectorSettings& settings)
-      : spec_(std::move(spec)), input_size_(choose_input_size(spec_, settings.input_size)) {
+      : spec_(std::move(spec)),
+        input_size_(choose_input_size(spec_, settings.input_size)),
+        trim_padding_(settings.trim_padding && settings.input_size == cv::Size() &&
+                      !spec_.fixed_input_size && is_letterbox(spec_.input_format.resize)) {
     const std::filesystem::path folder =
         (settings.models_dir.empty() ? default_models_dir() : settings.models_dir) / spec_.name;
     const std::filesystem::path network_path = folder / spec_.network.name;
@@ -122,16 +129,18 @@ class DnnDetector final : public ObjectDetector {
     if (image.type() == CV_8UC1) {
       cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
     }
+    const cv::Size input =
+        trim_padding_ ? trimmed_letterbox_size(bgr.size(), input_size_) : input_size_;
     const ImageTransform transform =
-        make_image_transform(spec_.input_format.resize, bgr.size(), input_size_);
+        make_image_transform(spec_.input_format.resize, bgr.size(), input);
     net_.setInput(make_input_blob(bgr, transform, spec_.input_format));
     std::vector<cv::Mat> outputs;
     try {
       net_.forward(outputs, output_names_);
     } catch (const cv::Exception& exception) {
       throw Error("detector " + spec_.name + ": cv::dnn forward pass failed at input " +
-                  std::to_string(input_size_.width) + "x" + std::to_string(input_size_.height) +
-                  ": " + exception.what());
+                  std::to_string(input.width) + "x" + std::to_string(input.height) + ": " +
+                  exception.what());
     }
     return postprocess_detections(spec_.decoder, outputs, transform, class_names_, postprocess_);
   }
@@ -145,6 +154,7 @@ class DnnDetector final : public ObjectDetector {
  private:
   ModelSpec spec_;
   cv::Size input_size_;
+  bool trim_padding_;
   std::vector<std::string> class_names_;
   cv::dnn::Net net_;
   std::vector<std::string> output_names_;

@@ -25,10 +25,15 @@ struct DetectorSettings {
   std::filesystem::path models_dir{};      // Semantics.modelsDir; empty = default_models_dir()
   std::optional<float> score_threshold{};  // Semantics.scoreThreshold; unset = the model's default
   float nms_iou_threshold = 0.45f;         // Semantics.nmsThreshold: per-class NMS IoU
-  cv::Size input_size{};                   // Semantics.inputWidth/Height; 0×0 = the model's native
-  float mask_threshold = 0.5f;             // Semantics.maskThreshold: YOLO-seg mask probability
-  int max_detections = 100;                // per image, highest scores kept
-  bool verify_checksums = true;            // sha256 of registry files before loading
+  cv::Size input_size{};                   // 0×0 = the model's native
+  // Semantics.trimPadding: letterboxed models that take any size (YOLOX, Ultralytics) get an
+  // input that is the native one with the letterbox's padding trimmed to the next multiple of
+  // 32 (640×480 at 416: 416×320, not 416×416). The image's scale is the same, so are the boxes
+  // (within a fraction of a pixel); the network has about a quarter less to compute.
+  bool trim_padding = true;
+  float mask_threshold = 0.5f;   // Semantics.maskThreshold: YOLO-seg mask probability
+  int max_detections = 100;      // per image, highest scores kept
+  bool verify_checksums = true;  // sha256 of registry files before loading
   // Semantics.waitBudgetMs: in real-time mode, how long tracking waits for its own frame's
   // detections before it takes the newest earlier ones carried forward.
   double wait_budget_ms = 15.0;

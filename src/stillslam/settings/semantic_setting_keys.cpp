@@ -155,6 +155,11 @@ std::vector<SettingKey> semantic_setting_keys() {
                   [](Settings& s, const SettingValue& v) { s.detector.models_dir = v.as_string(); },
                   [](const Settings& s) { return s.detector.models_dir.string(); }});
   keys.push_back(flag_key(
+      "Semantics.trimPadding",
+      "1 = letterboxed models of any input size get the native input minus the padding, "
+      "rounded up to a multiple of 32 (default); 0 = always the native size",
+      [](auto& s) -> auto& { return s.detector.trim_padding; }));
+  keys.push_back(flag_key(
       "Semantics.depthMasks", "1 = segment box-only detections from depth (default), 0 = boxes",
       [](auto& s) -> auto& { return s.masks.depth_masks; }));
   keys.push_back(int_key(
