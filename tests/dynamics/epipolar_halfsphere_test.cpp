@@ -1,6 +1,7 @@
-// The epipolar test on real consecutive frames with two walking people (TUM fr3
-// walking_halfsphere, first 10 colour frames): keypoints on the people should lie farther than ε
-// from their epipolar lines, keypoints of the still room nearer. "On a person" is the central
+// The epipolar test on real frames with two people (TUM fr3 walking_halfsphere, first 10
+// colour frames, each judged against the frame two before it, the default frame gap):
+// keypoints on the people should lie farther than ε from their epipolar lines, keypoints of the
+// still room nearer. "On a person" is the central
 // part of a detected person box (the box edges hold background); "room" is outside every box.
 #include <cmath>
 #include <filesystem>
@@ -42,10 +43,12 @@ cv::Rect2f core_of(const cv::Rect2f& box) {
 }
 
 TEST(EpipolarCheckOnWalkingHalfsphere, PeopleViolateTheConstraintAndTheRoomKeepsIt) {
-  STILLSLAM_REQUIRE_SHARED(sequence, "data/tum/rgbd_dataset_freiburg3_walking_halfsphere_10rgb_only");
+  STILLSLAM_REQUIRE_SHARED(sequence,
+                           "data/tum/rgbd_dataset_freiburg3_walking_halfsphere_10rgb_only");
   STILLSLAM_REQUIRE_SHARED(models, "models/yolox_nano");
   const Settings settings = load_settings(sequence / "orbslam_settings.yaml").settings;
-  const auto detector = make_detector(DetectorSettings{.models_dir = test::shared_dir() / "models"});
+  const auto detector =
+      make_detector(DetectorSettings{.models_dir = test::shared_dir() / "models"});
   const OrbExtractor extractor(settings.orb, settings.camera.camera);
   EpipolarCheckSettings check_settings;
   EpipolarCheck check(check_settings, settings.camera.camera);
@@ -101,14 +104,15 @@ TEST(EpipolarCheckOnWalkingHalfsphere, PeopleViolateTheConstraintAndTheRoomKeeps
   }
   const double person_rate = person_points > 0 ? double(person_above) / person_points : 0.0;
   const double room_rate = room_points > 0 ? double(room_below) / room_points : 0.0;
-  std::cout << "[ confusion ] " << pairs_with_f << " frame pairs with F; person cores: "
-            << person_above << " of " << person_points << " above eps (" << person_rate
-            << "); room: " << room_below << " of " << room_points << " below eps (" << room_rate
-            << ")\n";
+  std::cout << "[ confusion ] " << pairs_with_f
+            << " frame pairs with F; person cores: " << person_above << " of " << person_points
+            << " above eps (" << person_rate << "); room: " << room_below << " of " << room_points
+            << " below eps (" << room_rate << ")\n";
   EXPECT_GE(pairs_with_f, 8);
   EXPECT_GE(person_points, 100);
-  EXPECT_GT(person_rate, 0.5);
-  EXPECT_GT(room_rate, 0.8);
+  // Measured 0.77 and 0.93 (consecutive frames: 0.57 and 0.97).
+  EXPECT_GT(person_rate, 0.75);
+  EXPECT_GT(room_rate, 0.9);
 }
 
 }  // namespace

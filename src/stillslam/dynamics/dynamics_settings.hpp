@@ -35,6 +35,11 @@ struct EpipolarCheckSettings {
   // 0.874 / 0.968); the walking_halfsphere person points above epsilon went 61 % -> 57 %.
   int flow_window_px = 15;
   int flow_levels = 3;
+  // The image the keypoints are followed back into: this many frames earlier. People move
+  // little in 1/30 s, often less than epsilon. walking_halfsphere (dynamics_tests), person
+  // points above epsilon / room points below it: consecutive frames 57 % / 97 %; gap 2 (the
+  // second frame against the first) 77 % / 93 %; gap 3 over 7 pairs 83 % / 93 %.
+  int frame_gap = 2;
   // A correspondence whose forward-backward round trip misses by more than this is unreliable
   // and is not measured.
   double max_round_trip_px = 1.0;

@@ -39,8 +39,12 @@ EpipolarEvidence EpipolarCheck::measure(const cv::Mat& grey, const OrbFeatures& 
   const cv::Size window(settings_.flow_window_px, settings_.flow_window_px);
   std::vector<cv::Mat> pyramid;
   cv::buildOpticalFlowPyramid(grey, pyramid, window, settings_.flow_levels);
-  std::vector<cv::Mat> previous = std::move(previous_pyramid_);
-  previous_pyramid_ = std::move(pyramid);
+  const std::vector<cv::Mat> previous =
+      earlier_pyramids_.empty() ? std::vector<cv::Mat>{} : earlier_pyramids_.front();
+  earlier_pyramids_.push_back(pyramid);
+  while (static_cast<int>(earlier_pyramids_.size()) > std::max(1, settings_.frame_gap)) {
+    earlier_pyramids_.pop_front();
+  }
   const bool any_judged = std::find(judged.begin(), judged.end(), true) != judged.end();
   if (previous.empty() || !any_judged) {
     return evidence;
@@ -70,12 +74,11 @@ EpipolarEvidence EpipolarCheck::measure(const cv::Mat& grey, const OrbFeatures& 
   std::vector<unsigned char> found;
   std::vector<unsigned char> found_back;
   std::vector<float> error;
-  cv::calcOpticalFlowPyrLK(previous_pyramid_, previous, current_pixels, previous_pixels, found,
-                           error, window, settings_.flow_levels, criteria);
+  cv::calcOpticalFlowPyrLK(pyramid, previous, current_pixels, previous_pixels, found, error, window,
+                           settings_.flow_levels, criteria);
   round_trip = current_pixels;
-  cv::calcOpticalFlowPyrLK(previous, previous_pyramid_, previous_pixels, round_trip, found_back,
-                           error, window, settings_.flow_levels, criteria,
-                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  cv::calcOpticalFlowPyrLK(previous, pyramid, previous_pixels, round_trip, found_back, error,
+                           window, settings_.flow_levels, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
   const std::vector<cv::Point2f> previous_undistorted = undistort(previous_pixels);
 
   std::vector<Eigen::Vector2d> reference_previous;

@@ -3,6 +3,7 @@
 // each current keypoint is followed back into the previous image by pyramidal Lucas-Kanade,
 // F is estimated by RANSAC from the correspondences of points outside movable objects, and the
 // points to be judged get their distance to the epipolar line F p_previous.
+#include <deque>
 #include <optional>
 #include <vector>
 
@@ -31,8 +32,9 @@ class EpipolarCheck {
   EpipolarCheck(EpipolarCheckSettings settings, PinholeCamera camera);
 
   // `reference[i]`: keypoint i lies outside every movable object and may support F;
-  // `judged[i]`: keypoint i needs its distance. Without a previous image nothing is measured.
-  // Either way `grey` becomes the previous image of the next call.
+  // `judged[i]`: keypoint i needs its distance. The keypoints are followed back into the image
+  // settings.frame_gap calls earlier (the oldest kept one at the start); without an earlier
+  // image nothing is measured. Either way `grey` is kept for the calls to come.
   EpipolarEvidence measure(const cv::Mat& grey, const OrbFeatures& features,
                            const std::vector<bool>& reference, const std::vector<bool>& judged);
 
@@ -43,7 +45,7 @@ class EpipolarCheck {
 
   EpipolarCheckSettings settings_;
   PinholeCamera camera_;
-  std::vector<cv::Mat> previous_pyramid_;
+  std::deque<std::vector<cv::Mat>> earlier_pyramids_;  // oldest first, at most frame_gap
 };
 
 }  // namespace stillslam

@@ -120,6 +120,10 @@ std::vector<SettingKey> semantic_setting_keys() {
       "Dynamics.epipolarThreshold", {},
       "epipolar distance (px) above which a point in a movable object's box is moving (ε), > 0",
       kPositive, [](auto& s) -> auto& { return s.dynamics.epipolar.threshold_px; }));
+  keys.push_back(int_key(
+      "Dynamics.epipolarFrameGap",
+      "the epipolar test follows keypoints back this many frames (1 = the previous frame), >= 1",
+      kAtLeastOne, [](auto& s) -> auto& { return s.dynamics.epipolar.frame_gap; }));
   keys.push_back(real_key(
       "Dynamics.regionStateThreshold", {},
       "a potentially dynamic region is moving when eq. 4's T exceeds this, in [0.5, 1)",
