@@ -1,7 +1,6 @@
 #include "stillslam/camera/depth_registration.hpp"
 
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include <fmt/format.h>

@@ -26,8 +26,6 @@ class DepthRegistration {
   // (outside the depth camera's view, or occluded from it). Throws Error on a wrong size/type.
   [[nodiscard]] cv::Mat register_to_colour(const cv::Mat& depth) const;
 
-  [[nodiscard]] const DepthCameraCalibration& depth_camera() const { return depth_; }
-
  private:
   DepthCameraCalibration depth_;
   PinholeCamera colour_;

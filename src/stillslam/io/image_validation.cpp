@@ -98,10 +98,11 @@ cv::Mat read_depth_image(const std::filesystem::path& file, int width, int heigh
     throw Error(file, "depth image must be 16-bit single-channel (TUM format PNG), got " +
                           image_type_name(raw));
   }
-  if (cv::countNonZero(raw) - cv::countNonZero(raw == kInvalidDepth) == 0) {
+  cv::Mat metres = depth_metres_from_raw(raw, depth_map_factor);
+  if (cv::countNonZero(metres) == 0) {
     throw Error(file, "empty depth: no pixel has a depth reading (all 0 or 65535)");
   }
-  return depth_metres_from_raw(raw, depth_map_factor);
+  return metres;
 }
 
 cv::Mat depth_metres_from_raw(const cv::Mat& raw, double depth_map_factor) {

@@ -101,6 +101,33 @@ DepthRamp fit_depth_ramp(const cv::Mat& depth_roi, const cv::Rect& core, float l
   return {(sz - b * sv) / n, b};
 }
 
+// In the floor rows, what a vertical opening removes and spreads over much of the box's width
+// is a strip of floor or a chair's base, not a foot stepping forward.
+void remove_floor_strips(cv::Mat& mask, int first, const DepthMaskSettings& settings) {
+  if (settings.floor_min_vertical_run <= 0.0 || first >= mask.rows) {
+    return;
+  }
+  // Opened over the whole box, so a leg's column keeps the support of the rows above.
+  const int run =
+      std::max(3, static_cast<int>(std::lround(settings.floor_min_vertical_run * mask.rows))) | 1;
+  cv::Mat opened;
+  cv::morphologyEx(mask, opened, cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, run)));
+  const cv::Range zone(std::max(first, 0), mask.rows);
+  const cv::Mat residue = mask.rowRange(zone) & ~opened.rowRange(zone);
+  cv::Mat labels;
+  cv::Mat stats;
+  cv::Mat centroids;
+  const int count = cv::connectedComponentsWithStats(residue, labels, stats, centroids, 8);
+  const double min_width = settings.floor_strip_min_width * mask.cols;
+  cv::Mat zone_mask = mask.rowRange(zone);
+  for (int label = 1; label < count; ++label) {
+    if (stats.at<int>(label, cv::CC_STAT_WIDTH) > min_width) {
+      zone_mask.setTo(0, labels == label);
+    }
+  }
+}
+
 // In the lowest part of the box the object stands on the floor, at the same depth as its feet.
 // The floor's depth changes much faster down the rows than an upright object's (the ramp):
 // pixels whose vertical depth slope departs from the ramp's by more than the noise are floor.
@@ -126,29 +153,7 @@ void remove_floor_near_feet(cv::Mat& mask, const cv::Mat& depth_roi, const Depth
       }
     }
   }
-  if (settings.floor_min_vertical_run > 0.0 && first < mask.rows) {
-    // Opened over the whole box, so a leg's column keeps the support of the rows above.
-    const int run =
-        std::max(3, static_cast<int>(std::lround(settings.floor_min_vertical_run * mask.rows))) | 1;
-    cv::Mat opened;
-    cv::morphologyEx(mask, opened, cv::MORPH_OPEN,
-                     cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, run)));
-    // What the opening takes away is removed only where it spreads over much of the box's
-    // width: a strip of floor or a chair's base, not a foot stepping forward.
-    const cv::Range zone(std::max(first, 0), mask.rows);
-    cv::Mat residue = mask.rowRange(zone) & ~opened.rowRange(zone);
-    cv::Mat labels;
-    cv::Mat stats;
-    cv::Mat centroids;
-    const int count = cv::connectedComponentsWithStats(residue, labels, stats, centroids, 8);
-    const double min_width = settings.floor_strip_min_width * mask.cols;
-    cv::Mat zone_mask = mask.rowRange(zone);
-    for (int label = 1; label < count; ++label) {
-      if (stats.at<int>(label, cv::CC_STAT_WIDTH) > min_width) {
-        zone_mask.setTo(0, labels == label);
-      }
-    }
-  }
+  remove_floor_strips(mask, first, settings);
 }
 
 struct ImageBorders {

@@ -66,14 +66,12 @@ class SlamSystem::Impl {
     TrackingResult result;
     Stopwatch clock;
     // Everything downstream (keypoint depth, depth masks) reads depth in the colour grid.
-    RgbdFrame registered;
+    RgbdFrame image = input;  // shares the pixels
     if (depth_registration_ && !input.depth.empty()) {
-      registered = input;
-      registered.depth = depth_registration_->register_to_colour(input.depth);
+      image.depth = depth_registration_->register_to_colour(input.depth);
       result.stage_times.push_back({"registration", clock.elapsed_ms()});
       clock.restart();
     }
-    const RgbdFrame& image = depth_registration_ && !input.depth.empty() ? registered : input;
     OrbFeatures features = frame_builder_.extract(image);
     result.stage_times.push_back({"features", clock.elapsed_ms()});
 
