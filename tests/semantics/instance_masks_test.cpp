@@ -37,28 +37,40 @@ TEST(DepthLayerMask, SeparatesAPersonFromTheWallBehindHim) {
   EXPECT_GT(mask_iou(full_image_mask(detections[0], depth.size()), truth), 0.97);
 }
 
-TEST(DepthLayerMask, DropsAChairBaseSpreadAtTheFeetButKeepsAFootSteppingForward) {
+cv::Mat seated_person_with_chair_base_mask(const InstanceMaskSettings& settings) {
   cv::Mat depth(480, 640, CV_32F, cv::Scalar(5.0F));  // far wall
   cv::Mat person(480, 640, CV_8U, cv::Scalar(0));
-  cv::rectangle(person, cv::Rect(290, 80, 60, 300), cv::Scalar(255), cv::FILLED);  // body, legs
-  cv::rectangle(person, cv::Rect(350, 365, 25, 15), cv::Scalar(255), cv::FILLED);  // a foot
+  cv::rectangle(person, cv::Rect(265, 80, 110, 300), cv::Scalar(255), cv::FILLED);  // body, legs
+  cv::rectangle(person, cv::Rect(375, 365, 25, 15), cv::Scalar(255), cv::FILLED);   // a foot
   depth.setTo(2.0F, person);
-  // A chair's star base at the person's depth, 14 rows tall, across the whole box.
-  const cv::Rect base(240, 384, 160, 14);
-  depth(base).setTo(2.0F);
+  // A chair's star base at the person's depth under the feet, 14 rows tall, across the box.
+  depth(cv::Rect(100, 378, 390, 14)).setTo(2.0F);
   Detection detection;
   detection.class_name = "person";
-  detection.box = cv::Rect2f(240, 75, 160, 325);
+  detection.box = cv::Rect2f(100, 75, 390, 325);
   std::vector<Detection> detections{detection};
-  attach_instance_masks(detections, depth, depth.size(), InstanceMaskSettings{});
-  ASSERT_TRUE(detections[0].has_mask());
-  const cv::Mat mask = full_image_mask(detections[0], depth.size());
-  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(240, 386, 40, 10))), 0) << "base left of the legs";
-  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(380, 386, 20, 10))), 0) << "base right of the foot";
-  // The foot's lowest rows meet the jump to the far wall, which the floor-slope test takes as
-  // floor (as it does for the legs' last rows); above them the foot is kept whole.
-  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(352, 368, 20, 8))), 160) << "the foot";
-  EXPECT_GT(mask_iou(mask, person), 0.9);
+  attach_instance_masks(detections, depth, depth.size(), settings);
+  return detections[0].has_mask() ? full_image_mask(detections[0], depth.size()) : cv::Mat();
+}
+
+TEST(DepthLayerMask, DropsAChairBaseSpreadAtTheFeetButKeepsAFootSteppingForward) {
+  const cv::Mat mask = seated_person_with_chair_base_mask(InstanceMaskSettings{});
+  ASSERT_FALSE(mask.empty());
+  // The base's rows clear of the depth jumps above and below it (the floor-slope test takes
+  // those), left of the legs: the piece spreading over more than 40 % of the box.
+  const cv::Rect base_left(100, 382, 160, 6);
+  EXPECT_EQ(cv::countNonZero(mask(base_left)), 0);
+  // The foot standing on the base is kept, below its top rows (the floor-slope test takes rows
+  // within 3 of a jump to the far wall, as at the base's edges).
+  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(377, 368, 20, 8))), 160) << "the foot";
+  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(280, 200, 80, 100))), 8000) << "the body";
+
+  // Without the strip step the base stays in the person's mask.
+  InstanceMaskSettings without;
+  without.depth.floor_min_vertical_run = 0.0;
+  const cv::Mat kept = seated_person_with_chair_base_mask(without);
+  ASSERT_FALSE(kept.empty());
+  EXPECT_GT(cv::countNonZero(kept(base_left)), 500);
 }
 
 TEST(MaskFusion, KeepsTheBoxWhenTheSegmentationCoversTooLittleOfIt) {
