@@ -123,6 +123,40 @@ TEST_F(SystemApi, RealTimeModeMapsOnItsThreadAndFinishesAtShutdown) {
   EXPECT_GE(slam.keyframe_trajectory().size(), 1U);
 }
 
+TEST_F(SystemApi, ShutdownAdjustsTheWholeMapOnceUnlessTurnedOff) {
+  System adjusted(settings_file(), options());
+  SystemOptions without = options();
+  without.overrides.push_back("Mapping.finalBundleAdjustment=0");
+  System unadjusted(settings_file(), without);
+  for (std::size_t i = 0; i < kFrames; ++i) {
+    adjusted.track_rgbd(frames_[i].colour, frames_[i].depth, sequence_->timestamp(i));
+    unadjusted.track_rgbd(frames_[i].colour, frames_[i].depth, sequence_->timestamp(i));
+  }
+  EXPECT_FALSE(adjusted.counters().contains("final_ba_ms")) << "not before the run ends";
+  adjusted.shutdown();
+  unadjusted.shutdown();
+  const auto counters = adjusted.counters();
+  ASSERT_TRUE(counters.contains("final_ba_ms"));
+  adjusted.shutdown();
+  EXPECT_EQ(adjusted.counters().at("final_ba_ms"), counters.at("final_ba_ms"))
+      << "a second shutdown adjusts nothing more";
+  EXPECT_GT(counters.at("final_ba_observations"), 0.0);
+  EXPECT_LE(counters.at("final_ba_final_cost"), counters.at("final_ba_initial_cost"));
+  EXPECT_FALSE(unadjusted.counters().contains("final_ba_ms"));
+
+  // Same tracking, so the same frames; the adjusted one stays on the ground truth.
+  const Trajectory a = adjusted.trajectory();
+  const Trajectory b = unadjusted.trajectory();
+  ASSERT_EQ(a.size(), kFrames);
+  ASSERT_EQ(b.size(), kFrames);
+  const SE3 world_from_gt = sequence_->pose(0).inverse();
+  for (std::size_t i = 0; i < kFrames; ++i) {
+    EXPECT_EQ(a[i].timestamp, b[i].timestamp);
+    const SE3 error = (world_from_gt * sequence_->pose(i)).inverse() * a[i].pose;
+    EXPECT_LT(error.translation().norm(), 0.01) << "frame " << i;
+  }
+}
+
 TEST_F(SystemApi, MetricDepthTracksLikeRawDepth) {
   constexpr std::size_t kCompared = 12;
   System raw(settings_file(), options());

@@ -4,6 +4,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "stillslam/mapping/global_bundle_adjustment.hpp"
 #include "stillslam/mapping/local_bundle_adjustment.hpp"
 #include "stillslam/matching/landmark_matcher.hpp"
 
@@ -122,40 +123,6 @@ PoseGraphProblem essential_graph(const std::vector<KeyFrame*>& keyframes,
   return problem;
 }
 
-void global_bundle_adjustment(Map& map, const LoopSettings& settings) {
-  BundleProblem problem;
-  const auto keyframes = map.keyframes();
-  const auto points = map.points();
-  if (keyframes.empty()) {
-    return;
-  }
-  problem.camera = keyframes.front()->rig().camera;
-  problem.bf = keyframes.front()->rig().bf;
-  std::unordered_map<const KeyFrame*, std::size_t> keyframe_index;
-  for (KeyFrame* keyframe : keyframes) {
-    keyframe_index[keyframe] = problem.keyframes.size();
-    problem.keyframes.push_back({keyframe->id(), keyframe->pose(), keyframe->id() == 0});
-  }
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    problem.points.push_back({points[p]->id(), points[p]->position(), false});
-    for (const auto& [observer, index] : points[p]->observations()) {
-      const auto it = keyframe_index.find(observer);
-      if (it == keyframe_index.end()) {
-        continue;
-      }
-      problem.observations.push_back(bundle_observation(*observer, index, it->second, p));
-    }
-  }
-  global_bundle_adjust(problem, settings.global_ba);
-  for (std::size_t k = 0; k < keyframes.size(); ++k) {
-    keyframes[k]->set_pose(problem.keyframes[k].T_camera_world);
-  }
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    points[p]->set_position(problem.points[p].position_world);
-    points[p]->update_normal_and_depth();
-  }
-}
-
 }  // namespace
 
 LoopCorrectionReport correct_loop(Map& map, KeyFrame& keyframe, const VerifiedLoop& loop,
@@ -224,7 +191,7 @@ LoopCorrectionReport correct_loop(Map& map, KeyFrame& keyframe, const VerifiedLo
   loop.candidate->add_loop_edge(&keyframe);
 
   if (settings.global_bundle_adjustment) {
-    global_bundle_adjustment(map, settings);
+    adjust_whole_map(map, settings.global_ba);
     report.global_bundle_adjusted = true;
   }
   map.notify_big_change();

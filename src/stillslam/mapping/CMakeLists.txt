@@ -4,5 +4,6 @@ target_sources(stillslam PRIVATE
   landmark_triangulation.cpp
   neighbour_fusion.cpp
   local_bundle_adjustment.cpp
+  global_bundle_adjustment.cpp
   keyframe_culling.cpp
   local_mapper.cpp)

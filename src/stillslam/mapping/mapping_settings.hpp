@@ -23,6 +23,11 @@ struct MappingSettings {
   // at least `redundant_observers` other keyframes at the same or a finer scale.
   double redundant_fraction = 0.9;
   int redundant_observers = 3;
+  // When the run ends: one global bundle adjustment of the whole map (robust pass, then the
+  // outlier test). Local BA has already converged on most of it, so it mostly settles the
+  // keyframes at the edges of the last local windows.
+  bool final_global_ba = true;
+  BundleAdjustmentOptions final_ba{.first_pass_iterations = 20, .second_pass = false};
 };
 
 }  // namespace stillslam

@@ -70,6 +70,9 @@ struct RunSettings {
   // Loop.vocabulary: the bag-of-words vocabulary file; empty = the one shipped with stillslam.
   std::filesystem::path vocabulary;
   bool loop_closing = true;  // Loop.enabled: 0 turns loop detection and correction off
+  // Mapping.finalBundleAdjustment: one global bundle adjustment of the whole map when the run
+  // ends, before the trajectory is written (every frame's pose follows its keyframe).
+  bool final_bundle_adjustment = true;
 };
 
 struct Settings {

@@ -146,13 +146,14 @@ SettingKey tracker_key() {
           }};
 }
 
-SettingKey loop_enabled_key() {
-  return {"Loop.enabled",
+// A 0/1 switch of the run (RunSettings), written back as "0" or "1".
+SettingKey run_flag_key(const char* name, const char* help, bool RunSettings::*flag) {
+  return {name,
           {},
-          "1 = detect and close loops (default), 0 = never",
+          help,
           false,
-          [](Settings& s, const SettingValue& v) { s.run.loop_closing = v.as_flag(); },
-          [](const Settings& s) { return std::string(s.run.loop_closing ? "1" : "0"); }};
+          [flag](Settings& s, const SettingValue& v) { s.run.*flag = v.as_flag(); },
+          [flag](const Settings& s) { return std::string(s.run.*flag ? "1" : "0"); }};
 }
 
 SettingKey threshold_mode_key() {
@@ -278,7 +279,12 @@ std::vector<SettingKey> make_keys() {
       kAtLeastOne, [](auto& s) -> auto& { return s.orb.min_th_fast; }));
   keys.push_back(tracker_key());
   keys.push_back(vocabulary_key());
-  keys.push_back(loop_enabled_key());
+  keys.push_back(run_flag_key("Loop.enabled", "1 = detect and close loops (default), 0 = never",
+                              &RunSettings::loop_closing));
+  keys.push_back(run_flag_key(
+      "Mapping.finalBundleAdjustment",
+      "1 = a global bundle adjustment of the whole map when the run ends (default), 0 = none",
+      &RunSettings::final_bundle_adjustment));
   keys.push_back(threshold_mode_key());
   keys.push_back(int_key(
       "Run.prefetchFrames", "frames decoded ahead on a background thread, 0 = decode inline",

@@ -1,6 +1,7 @@
 #include "stillslam/system/slam_system.hpp"
 
 #include "stillslam/loop/loop_closer.hpp"
+#include "stillslam/mapping/global_bundle_adjustment.hpp"
 #include "stillslam/mapping/local_mapper.hpp"
 #include "stillslam/system/mapping_runner.hpp"
 #include "stillslam/tracking/tracker.hpp"
@@ -122,6 +123,13 @@ class SlamSystem::Impl {
     if (threaded_mapping_ != nullptr) {
       threaded_mapping_->finish();
     }
+    if (settings_.mapping.final_global_ba && !finished_) {
+      Stopwatch clock;
+      const auto lock = map_.write_lock();
+      final_ba_ = adjust_whole_map(map_, settings_.mapping.final_ba);
+      final_ba_ms_ = clock.elapsed_ms();
+    }
+    finished_ = true;
   }
 
   Trajectory keyframe_trajectory() const {
@@ -156,10 +164,18 @@ class SlamSystem::Impl {
   const Map& map() const { return map_; }
   std::map<std::string, double> counters() const {
     const auto lock = map_.read_lock();
-    return {{"keyframes", static_cast<double>(map_.keyframe_count())},
-            {"keyframes_created", static_cast<double>(map_.all_keyframes().size())},
-            {"landmarks", static_cast<double>(map_.points().size())},
-            {"loops_closed", static_cast<double>(loop_closer_.loops_closed())}};
+    std::map<std::string, double> totals{
+        {"keyframes", static_cast<double>(map_.keyframe_count())},
+        {"keyframes_created", static_cast<double>(map_.all_keyframes().size())},
+        {"landmarks", static_cast<double>(map_.points().size())},
+        {"loops_closed", static_cast<double>(loop_closer_.loops_closed())}};
+    if (final_ba_) {
+      totals["final_ba_ms"] = final_ba_ms_;
+      totals["final_ba_observations"] = static_cast<double>(final_ba_->observations);
+      totals["final_ba_initial_cost"] = final_ba_->initial_cost;
+      totals["final_ba_final_cost"] = final_ba_->final_cost;
+    }
+    return totals;
   }
   int loops_closed() const { return loop_closer_.loops_closed(); }
 
@@ -178,6 +194,9 @@ class SlamSystem::Impl {
   ThreadedMapping* threaded_mapping_ = nullptr;
   std::unique_ptr<Tracker> tracker_;
   std::uint64_t next_frame_id_ = 0;
+  bool finished_ = false;  // shutdown() ran
+  std::optional<GlobalBundleAdjustmentReport> final_ba_;
+  double final_ba_ms_ = 0.0;
 };
 
 SlamSystem::SlamSystem(std::shared_ptr<const CameraRig> rig,

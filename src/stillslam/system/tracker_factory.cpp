@@ -49,6 +49,7 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       slam.orb = settings.orb;
       slam.deterministic = deterministic;
       slam.loop.enabled = settings.run.loop_closing;
+      slam.mapping.final_global_ba = settings.run.final_bundle_adjustment;
       slam.rejection.detector = settings.detector;
       slam.rejection.policy = settings.class_policy;
       slam.rejection.masks = settings.masks;
