@@ -1,16 +1,15 @@
 // `stillslam run`: a dataset in, a trajectory, keyframes, stats and metrics out.
-#include <spdlog/spdlog.h>
 
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
+#include "dataset_settings.hpp"
 #include "stillslam/settings/settings.hpp"
 #include "stillslam/system/progress_display.hpp"
 #include "stillslam/system/run_outputs.hpp"
 #include "stillslam/system/tracker_factory.hpp"
-#include "stillslam/util/error.hpp"
 
 namespace stillslam::cli {
 namespace {
@@ -27,33 +26,14 @@ struct RunArguments {
   std::filesystem::path draw_dynamics;
 };
 
-std::filesystem::path resolve_settings_file(const RunArguments& args) {
-  if (!args.settings.empty()) {
-    return args.settings;
-  }
-  const auto beside = args.dataset / "orbslam_settings.yaml";
-  if (std::filesystem::exists(beside)) {
-    return beside;
-  }
-  throw Error(args.dataset,
-              "no settings file: the folder has no orbslam_settings.yaml; pass "
-              "--settings FILE (an ORB-SLAM2/3 settings file)");
-}
-
 void execute(const RunArguments& args) {
-  const auto settings_file = resolve_settings_file(args);
-  SettingsLoadResult loaded = load_settings(settings_file);
-  for (const auto& warning : loaded.warnings) {
-    spdlog::warn("{}", warning);
-  }
-  Settings& settings = loaded.settings;
-  // An RGB-D run without its depth factor would silently read depth at the wrong scale.
-  require_keys(settings, {"DepthMapFactor"});
   auto overrides = args.overrides;
   if (!args.tracker.empty()) {
     overrides.push_back("Run.tracker=" + args.tracker);
   }
-  apply_overrides(settings, overrides);
+  DatasetSettings loaded = load_dataset_settings(args.dataset, args.settings, overrides);
+  const auto& settings_file = loaded.file;
+  Settings& settings = loaded.settings;
 
   const RgbdDataset dataset =
       RgbdDataset::open_tum(args.dataset, settings.run.association_max_difference);

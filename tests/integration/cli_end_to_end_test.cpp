@@ -130,6 +130,29 @@ TEST_F(CliEndToEnd, EvalReproducesTheRunsMetricsAndReportRenders) {
   EXPECT_NE(html.find("tracking"), std::string::npos);
 }
 
+TEST_F(CliEndToEnd, ConsistencyScoresTheGroundTruthAndARunAgainstTheImages) {
+  ASSERT_EQ(run_on(sequence(), "consistency-run").exit_code, 0);
+  const auto trajectory = scratch("consistency-run") / "trajectory.txt";
+  const auto pairs = scratch("consistency-pairs.txt");
+  const auto result =
+      run_command(cli() + " consistency --dataset " + quoted(sequence().string()) +
+                  " --trajectory " + quoted(trajectory.string()) + " --gap 30 --step 30 " +
+                  "--pairs-output " + quoted(pairs.string()));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("4 frame pairs 30 frames apart"), std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("ground-truth (colour camera)"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find(trajectory.string()), std::string::npos) << result.output;
+  EXPECT_EQ(count_pose_lines(pairs), 8u);  // 4 pairs x (ground truth, the run)
+
+  // The synthetic room's settings have no depth camera to move a ground truth from.
+  const auto depth = run_command(cli() + " consistency --dataset " + quoted(sequence().string()) +
+                                 " --ground-truth-camera depth");
+  EXPECT_NE(depth.exit_code, 0);
+  EXPECT_NE(depth.output.find("orbslam_settings.yaml"), std::string::npos) << depth.output;
+  EXPECT_NE(depth.output.find("DepthCamera"), std::string::npos) << depth.output;
+}
+
 TEST_F(CliEndToEnd, DeterministicRunsAreIdentical) {
   ASSERT_EQ(run_on(sequence(), "det-a", "--max-frames 40").exit_code, 0);
   ASSERT_EQ(run_on(sequence(), "det-b", "--max-frames 40").exit_code, 0);

@@ -1,2 +1,3 @@
 target_sources(stillslam PRIVATE timestamp_index.cpp association.cpp error_statistics.cpp
-                                 alignment.cpp ate.cpp rpe.cpp evaluation_json.cpp)
+                                 alignment.cpp ate.cpp rpe.cpp evaluation_json.cpp
+                                 trajectory_consistency.cpp frame_pair_matches.cpp)
