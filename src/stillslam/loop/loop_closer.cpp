@@ -7,10 +7,37 @@ LoopCloser::LoopCloser(Map& map, KeyframeDatabase& database, LoopSettings settin
       database_(database),
       settings_(std::move(settings)),
       detector_(settings_),
-      verifier_(settings_) {}
+      verifier_(settings_) {
+  if (settings_.enabled && settings_.global_bundle_adjustment && settings_.background_global_ba) {
+    background_ = std::make_unique<BackgroundGlobalAdjustment>(map_, settings_.global_ba);
+  }
+}
+
+bool LoopCloser::apply_background_result() {
+  if (background_ == nullptr) {
+    return false;
+  }
+  const std::optional<SolvedWholeMap> solved = background_->take_result();
+  if (!solved) {
+    return false;
+  }
+  const auto lock = map_.write_lock();
+  apply_whole_map_solution(map_, solved->solution);
+  map_.notify_big_change();
+  ++global_adjustments_applied_;
+  return true;
+}
+
+void LoopCloser::finish() {
+  if (background_ != nullptr) {
+    background_->wait_until_idle();
+    apply_background_result();
+  }
+}
 
 LoopReport LoopCloser::process(KeyFrame& keyframe) {
   LoopReport report;
+  report.global_ba_applied = apply_background_result();
   if (!settings_.enabled || keyframe.is_bad() ||
       map_.keyframe_count() <= static_cast<std::size_t>(settings_.min_keyframes_between_loops) ||
       (loops_closed_ > 0 &&
@@ -39,6 +66,18 @@ LoopReport LoopCloser::process(KeyFrame& keyframe) {
     return report;
   }
   report.correction = correct_loop(map_, keyframe, *loop, settings_);
+  if (settings_.global_bundle_adjustment) {
+    if (background_ != nullptr) {
+      background_->request();
+      report.global_ba_started = true;
+    } else {
+      const auto lock = map_.write_lock();
+      adjust_whole_map(map_, settings_.global_ba);
+      map_.notify_big_change();
+      ++global_adjustments_applied_;
+      report.global_ba_run = true;
+    }
+  }
   report.closed = true;
   report.loop_keyframe = loop->candidate->id();
   last_loop_keyframe_ = keyframe.id();

@@ -1,10 +1,13 @@
 #pragma once
 // The loop-closing stage: a thin orchestrator over detection (bag of words + consistency),
 // verification (RANSAC transform + guided matching) and correction (fusion, essential graph,
-// global bundle adjustment). One call per keyframe that local mapping finished.
+// global bundle adjustment, in step or in the background). One call per keyframe that local
+// mapping finished.
 #include <cstdint>
 #include <functional>
+#include <memory>
 
+#include "stillslam/loop/background_global_adjustment.hpp"
 #include "stillslam/loop/keyframe_database.hpp"
 #include "stillslam/loop/loop_corrector.hpp"
 #include "stillslam/loop/loop_detector.hpp"
@@ -19,6 +22,9 @@ struct LoopReport {
   bool closed = false;
   std::uint64_t loop_keyframe = 0;  // the candidate the loop closed with
   LoopCorrectionReport correction;
+  bool global_ba_applied = false;  // a background global BA's result was applied first
+  bool global_ba_run = false;      // the global BA ran in step after the correction
+  bool global_ba_started = false;  // ... or was started in the background
 };
 
 class LoopCloser {
@@ -28,7 +34,10 @@ class LoopCloser {
   // Local mapping must not run concurrently (the system calls this from the mapping thread,
   // after the keyframe was mapped, as ORB-SLAM2 does by pausing local mapping).
   LoopReport process(KeyFrame& keyframe);
+  // The end of a run (mapping stopped): waits for a background global BA and applies it.
+  void finish();
   [[nodiscard]] int loops_closed() const { return loops_closed_; }
+  [[nodiscard]] int global_adjustments_applied() const { return global_adjustments_applied_; }
 
  private:
   Map& map_;
@@ -36,8 +45,12 @@ class LoopCloser {
   LoopSettings settings_;
   LoopDetector detector_;
   LoopVerifier verifier_;
+  std::unique_ptr<BackgroundGlobalAdjustment> background_;  // real time only
   std::uint64_t last_loop_keyframe_ = 0;
   int loops_closed_ = 0;
+  int global_adjustments_applied_ = 0;
+
+  bool apply_background_result();
 };
 
 }  // namespace stillslam

@@ -4,7 +4,6 @@
 #include <set>
 #include <unordered_map>
 
-#include "stillslam/mapping/global_bundle_adjustment.hpp"
 #include "stillslam/mapping/local_bundle_adjustment.hpp"
 #include "stillslam/matching/landmark_matcher.hpp"
 
@@ -189,11 +188,6 @@ LoopCorrectionReport correct_loop(Map& map, KeyFrame& keyframe, const VerifiedLo
   }
   keyframe.add_loop_edge(loop.candidate);
   loop.candidate->add_loop_edge(&keyframe);
-
-  if (settings.global_bundle_adjustment) {
-    adjust_whole_map(map, settings.global_ba);
-    report.global_bundle_adjusted = true;
-  }
   map.notify_big_change();
   return report;
 }

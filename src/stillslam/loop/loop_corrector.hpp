@@ -2,7 +2,7 @@
 // Closing a verified loop (ORB-SLAM2's CorrectLoop, SE(3) for RGB-D): the new keyframe and its
 // neighbours jump to where the loop says they are, their landmarks follow, duplicate landmarks
 // on both sides of the loop are fused, the essential graph spreads the correction over the rest
-// of the map, and a global bundle adjustment polishes the result.
+// of the map. The global bundle adjustment that polishes the result is the loop closer's to run.
 #include "stillslam/loop/loop_settings.hpp"
 #include "stillslam/loop/loop_verifier.hpp"
 #include "stillslam/map/map.hpp"
@@ -15,7 +15,6 @@ struct LoopCorrectionReport {
   int fused = 0;
   double pose_graph_initial_cost = 0.0;
   double pose_graph_final_cost = 0.0;
-  bool global_bundle_adjusted = false;
 };
 
 // Mapping must be paused by the caller; takes the map's write lock itself.

@@ -17,6 +17,9 @@ struct LoopSettings {
   int essential_min_covisibility = 100;  // covisibility edges of the essential graph
   PoseGraphOptions pose_graph;
   bool global_bundle_adjustment = true;
+  // Real time: the global BA runs on its own thread while tracking and mapping go on;
+  // deterministic mode runs it in step (false).
+  bool background_global_ba = false;
   BundleAdjustmentOptions global_ba{.first_pass_iterations = 10, .second_pass = false};
 };
 

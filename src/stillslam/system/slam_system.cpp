@@ -24,6 +24,12 @@ std::unique_ptr<DetectionProvider> make_detection_provider(std::unique_ptr<Objec
                                              settings.rejection.detector.wait_budget_ms);
 }
 
+// What the run mode decides: real time runs the global BA after a loop on its own thread.
+SlamSettings for_run_mode(SlamSettings settings) {
+  settings.loop.background_global_ba = !settings.deterministic;
+  return settings;
+}
+
 std::optional<DepthRegistration> make_depth_registration(const CameraRig& rig) {
   if (!rig.depth_camera) {
     return std::nullopt;
@@ -37,7 +43,7 @@ class SlamSystem::Impl {
  public:
   Impl(std::shared_ptr<const CameraRig> rig, std::shared_ptr<const Vocabulary> vocabulary,
        SlamSettings settings, std::unique_ptr<ObjectDetector> detector)
-      : settings_(std::move(settings)),
+      : settings_(for_run_mode(std::move(settings))),
         vocabulary_(std::move(vocabulary)),
         database_(vocabulary_->word_count()),
         frame_builder_(rig, settings_.orb, settings_.tracking.depth),
@@ -123,6 +129,7 @@ class SlamSystem::Impl {
     if (threaded_mapping_ != nullptr) {
       threaded_mapping_->finish();
     }
+    loop_closer_.finish();
     if (settings_.mapping.final_global_ba && !finished_) {
       Stopwatch clock;
       const auto lock = map_.write_lock();
@@ -168,7 +175,8 @@ class SlamSystem::Impl {
         {"keyframes", static_cast<double>(map_.keyframe_count())},
         {"keyframes_created", static_cast<double>(map_.all_keyframes().size())},
         {"landmarks", static_cast<double>(map_.points().size())},
-        {"loops_closed", static_cast<double>(loop_closer_.loops_closed())}};
+        {"loops_closed", static_cast<double>(loop_closer_.loops_closed())},
+        {"global_adjustments", static_cast<double>(loop_closer_.global_adjustments_applied())}};
     if (final_ba_) {
       totals["final_ba_ms"] = final_ba_ms_;
       totals["final_ba_observations"] = static_cast<double>(final_ba_->observations);

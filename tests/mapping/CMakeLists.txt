@@ -1,0 +1,1 @@
+stillslam_add_test(mapping_tests unit global_bundle_adjustment_test.cpp)
