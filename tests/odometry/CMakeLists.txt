@@ -1,1 +1,1 @@
-# tests of odometry/ are added as they land
+stillslam_add_test(odometry_tests unit rgbd_odometry_tracker_test.cpp)

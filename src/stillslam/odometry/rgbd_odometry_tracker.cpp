@@ -32,8 +32,12 @@ double degrees(double radians) {
 
 RgbdOdometryTracker::RgbdOdometryTracker(const PinholeCamera& camera,
                                          const RgbdOdometrySettings& settings,
+                                         std::optional<DepthCameraCalibration> depth_camera,
                                          OdometryKeyframePolicy keyframe_policy)
     : undistorter_(camera), keyframe_policy_(keyframe_policy) {
+  if (depth_camera) {
+    registration_.emplace(*depth_camera, camera);
+  }
   odometry_ = cv::rgbd::RgbdOdometry::create(
       camera.intrinsic_matrix(), static_cast<float>(settings.min_depth),
       static_cast<float>(settings.max_depth), static_cast<float>(settings.max_depth_diff),
@@ -50,11 +54,19 @@ void RgbdOdometryTracker::make_keyframe(const cv::Ptr<cv::rgbd::OdometryFrame>& 
 TrackingResult RgbdOdometryTracker::track(const RgbdFrame& frame) {
   TrackingResult result;
   Stopwatch stopwatch;
+  cv::Mat depth = frame.depth;
+  if (registration_) {
+    depth = registration_->register_to_colour(depth);
+    result.stage_times.push_back({"registration", stopwatch.elapsed_ms()});
+    stopwatch.restart();
+  }
   const cv::Mat grey = undistorter_.undistort_intensity(frame.grey);
-  const cv::Mat depth = undistorter_.undistort_depth(frame.depth);
+  depth = undistorter_.undistort_depth(depth);
   auto current = cv::rgbd::OdometryFrame::create(grey, depth);
   odometry_->prepareFrameCache(current, cv::rgbd::OdometryFrame::CACHE_ALL);
-  result.features = cv::countNonZero(current->mask);
+  // The pixels the odometry can use: valid depth in range (OpenCV's level-0 mask; `mask` itself
+  // stays empty unless the caller supplies one).
+  result.features = current->pyramidMask.empty() ? 0 : cv::countNonZero(current->pyramidMask[0]);
   result.stage_times.push_back({"preprocess", stopwatch.elapsed_ms()});
 
   stopwatch.restart();

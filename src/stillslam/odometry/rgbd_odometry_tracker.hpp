@@ -2,7 +2,11 @@
 // The baseline tracker: OpenCV contrib's dense photometric RGB-D odometry (Steinbruecker et al.)
 // against the last keyframe, with a constant-velocity prediction. No map, no loop closing:
 // it is the yardstick the SLAM system is compared against (`--tracker rgbd-odometry`).
+#include <optional>
+
 #include <opencv2/rgbd.hpp>
+
+#include "stillslam/camera/depth_registration.hpp"
 
 #include "stillslam/odometry/image_undistorter.hpp"
 #include "stillslam/settings/settings.hpp"
@@ -19,7 +23,10 @@ struct OdometryKeyframePolicy {
 
 class RgbdOdometryTracker final : public RgbdTracker {
  public:
+  // `depth_camera`: set when depth arrives in the depth camera's own grid (7-Scenes); each
+  // depth image is then registered to the colour camera first, as the SLAM system does.
   RgbdOdometryTracker(const PinholeCamera& camera, const RgbdOdometrySettings& settings,
+                      std::optional<DepthCameraCalibration> depth_camera = std::nullopt,
                       OdometryKeyframePolicy keyframe_policy = {});
 
   [[nodiscard]] std::string name() const override { return "rgbd-odometry"; }
@@ -35,6 +42,7 @@ class RgbdOdometryTracker final : public RgbdTracker {
   void make_keyframe(const cv::Ptr<cv::rgbd::OdometryFrame>& frame, const SE3& pose,
                      double timestamp);
 
+  std::optional<DepthRegistration> registration_;
   ImageUndistorter undistorter_;
   OdometryKeyframePolicy keyframe_policy_;
   cv::Ptr<cv::rgbd::RgbdOdometry> odometry_;

@@ -43,7 +43,8 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
                                           const std::filesystem::path& vocabulary_file) {
   switch (settings.run.tracker) {
     case TrackerKind::rgbd_odometry:
-      return std::make_unique<RgbdOdometryTracker>(settings.camera.camera, settings.rgbd_odometry);
+      return std::make_unique<RgbdOdometryTracker>(settings.camera.camera, settings.rgbd_odometry,
+                                                   make_rgbd_rig(settings)->depth_camera);
     case TrackerKind::slam: {
       SlamSettings slam;
       slam.orb = settings.orb;
