@@ -171,5 +171,26 @@ TEST(GlobalBundleAdjustment, ANewRequestMakesTheSolveInFlightStale) {
   EXPECT_LE(background.solves_aborted(), 1);  // 0 when both requests came before it woke
 }
 
+TEST(GlobalBundleAdjustment, TheBackgroundSolveReadsTheMapOnlyUnderItsLock) {
+  // Mapping keeps changing the map (under the write lock) while solves run and restart; every
+  // solve copies the map under the read lock, so each result is a consistent map to apply.
+  auto wall = disturbed_wall_map();
+  BackgroundGlobalAdjustment background(wall->map, converging_options());
+  for (int round = 0; round < 20; ++round) {
+    background.request();
+    const auto lock = wall->map.write_lock();
+    KeyFrame* keyframe = wall->keyframes[1 + static_cast<std::size_t>(round) % 3];
+    keyframe->set_pose(SE3(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.001, 0.0, 0.0)) *
+                       keyframe->pose());
+  }
+  background.wait_until_idle();
+  std::optional<SolvedWholeMap> solved = background.take_result();
+  ASSERT_TRUE(solved.has_value());
+  EXPECT_GE(background.solves_finished(), 1);
+  const auto lock = wall->map.write_lock();
+  apply_whole_map_solution(wall->map, solved->solution);
+  EXPECT_LT(worst_keyframe_error(*wall), 1e-3);
+}
+
 }  // namespace
 }  // namespace stillslam
