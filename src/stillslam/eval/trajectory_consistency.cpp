@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "stillslam/eval/error_statistics.hpp"
+#include "stillslam/eval/timestamp_index.hpp"
 #include "stillslam/util/error.hpp"
 
 namespace stillslam {
@@ -14,7 +15,7 @@ double median_of(std::span<const double> values) {
   return values.empty() ? 0.0 : compute_error_statistics(values).median;
 }
 
-// The pose nearest in time to `timestamp`, if within max_difference.
+// The pose nearest in time to `timestamp` (trajectory sorted by time), if within max_difference.
 std::optional<SE3> pose_at(const Trajectory& trajectory, double timestamp, double max_difference) {
   const auto after =
       std::lower_bound(trajectory.begin(), trajectory.end(), timestamp,
@@ -56,12 +57,12 @@ ConsistencyResult trajectory_consistency(std::span<const FramePairMatches> pairs
                                          const Trajectory& trajectory, const PinholeCamera& camera,
                                          const ConsistencyOptions& options) {
   ConsistencyResult result;
+  const Trajectory by_time = index_by_timestamp(trajectory);
   const SE3 colour_from_body = options.body_from_colour.inverse();
   std::vector<double> all_errors;
   for (const FramePairMatches& pair : pairs) {
-    const auto world_from_first = pose_at(trajectory, pair.first_timestamp, options.max_difference);
-    const auto world_from_second =
-        pose_at(trajectory, pair.second_timestamp, options.max_difference);
+    const auto world_from_first = pose_at(by_time, pair.first_timestamp, options.max_difference);
+    const auto world_from_second = pose_at(by_time, pair.second_timestamp, options.max_difference);
     if (!world_from_first || !world_from_second) {
       continue;
     }

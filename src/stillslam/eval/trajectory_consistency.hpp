@@ -60,7 +60,7 @@ struct ConsistencyResult {
   double within_3px = 0.0;
 };
 
-// Scores `trajectory` (T_world_body, sorted by timestamp) on `pairs`. Throws stillslam::Error
+// Scores `trajectory` (T_world_body, in any order) on `pairs`. Throws stillslam::Error
 // when it covers none of them.
 ConsistencyResult trajectory_consistency(std::span<const FramePairMatches> pairs,
                                          const Trajectory& trajectory, const PinholeCamera& camera,

@@ -1,7 +1,6 @@
 #include "stillslam/loop/background_global_adjustment.hpp"
 
 namespace stillslam {
-
 namespace {
 
 BundleAdjustmentOptions stoppable_by(BundleAdjustmentOptions options,
@@ -26,11 +25,13 @@ BackgroundGlobalAdjustment::~BackgroundGlobalAdjustment() {
 
 void BackgroundGlobalAdjustment::request() {
   {
+    // Under the lock, so that a solve starting now (which clears the flag under the same lock)
+    // is never aborted by the request it serves.
     std::scoped_lock lock(mutex_);
     requested_ = true;
     result_.reset();
+    abort_ = true;  // a running solve started from an older map
   }
-  abort_ = true;  // a running solve started from an older map
   wake_.notify_one();
 }
 

@@ -37,7 +37,7 @@ void LoopCloser::finish() {
 
 LoopReport LoopCloser::process(KeyFrame& keyframe) {
   LoopReport report;
-  report.global_ba_applied = apply_background_result();
+  apply_background_result();
   if (!settings_.enabled || keyframe.is_bad() ||
       map_.keyframe_count() <= static_cast<std::size_t>(settings_.min_keyframes_between_loops) ||
       (loops_closed_ > 0 &&
@@ -69,13 +69,11 @@ LoopReport LoopCloser::process(KeyFrame& keyframe) {
   if (settings_.global_bundle_adjustment) {
     if (background_ != nullptr) {
       background_->request();
-      report.global_ba_started = true;
     } else {
       const auto lock = map_.write_lock();
       adjust_whole_map(map_, settings_.global_ba);
       map_.notify_big_change();
       ++global_adjustments_applied_;
-      report.global_ba_run = true;
     }
   }
   report.closed = true;

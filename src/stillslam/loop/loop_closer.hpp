@@ -22,9 +22,6 @@ struct LoopReport {
   bool closed = false;
   std::uint64_t loop_keyframe = 0;  // the candidate the loop closed with
   LoopCorrectionReport correction;
-  bool global_ba_applied = false;  // a background global BA's result was applied first
-  bool global_ba_run = false;      // the global BA ran in step after the correction
-  bool global_ba_started = false;  // ... or was started in the background
 };
 
 class LoopCloser {

@@ -126,17 +126,20 @@ class SlamSystem::Impl {
   }
 
   void shutdown() {
+    if (finished_) {
+      return;
+    }
+    finished_ = true;
     if (threaded_mapping_ != nullptr) {
       threaded_mapping_->finish();
     }
     loop_closer_.finish();
-    if (settings_.mapping.final_global_ba && !finished_) {
+    if (settings_.mapping.final_global_ba) {
       Stopwatch clock;
       const auto lock = map_.write_lock();
       final_ba_ = adjust_whole_map(map_, settings_.mapping.final_ba);
       final_ba_ms_ = clock.elapsed_ms();
     }
-    finished_ = true;
   }
 
   Trajectory keyframe_trajectory() const {
