@@ -171,9 +171,10 @@ TEST(GlobalBundleAdjustment, ANewRequestMakesTheSolveInFlightStale) {
   EXPECT_LE(background.solves_aborted(), 1);  // 0 when both requests came before it woke
 }
 
-TEST(GlobalBundleAdjustment, TheBackgroundSolveReadsTheMapOnlyUnderItsLock) {
-  // Mapping keeps changing the map (under the write lock) while solves run and restart; every
-  // solve copies the map under the read lock, so each result is a consistent map to apply.
+TEST(GlobalBundleAdjustment, SolvesRestartedWhileMappingChangesTheMapEndInAResultToApply) {
+  // Mapping keeps changing the map (under the write lock) while solves run and restart; the last
+  // request still ends in a result, and applying it brings the map back. Run under
+  // ThreadSanitizer, this is also the check that the solve reads the map only under its lock.
   auto wall = disturbed_wall_map();
   BackgroundGlobalAdjustment background(wall->map, converging_options());
   for (int round = 0; round < 20; ++round) {
