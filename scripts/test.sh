@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: unit tests under ASan + UBSan, then the integration tests on the
-# release build (whole-system runs are too slow under the sanitizers).
+# release build (whole-system runs are too slow under the sanitizers), then the release build's
+# whole suite again as a fresh clone sees it, with ../shared and downloaded models hidden (tests
+# that need them must skip with a message, and nothing else may depend on them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_dependencies.sh"
@@ -11,3 +13,5 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 
 "$root/scripts/build.sh" release
 ctest --test-dir "$root/build" -L integration --output-on-failure
+
+"$root/scripts/test_without_shared.sh"

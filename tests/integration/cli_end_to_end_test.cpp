@@ -61,10 +61,14 @@ class CliEndToEnd : public ::testing::Test {
     return copy;
   }
 
+  // The synthetic room has nothing that moves, so these runs leave the detector out
+  // (Dynamics.strategy=none): they test the run path, and need no model files. The default
+  // strategy is tested below on real people (with ../shared) and without its models.
   static CommandResult run_on(const fs::path& dataset, const std::string& name,
                               const std::string& extra = "") {
-    return run_command(cli() + " run --deterministic --dataset " + quoted(dataset.string()) +
-                       " --out " + quoted(scratch(name).string()) + " " + extra);
+    return run_command(cli() + " run --deterministic --set Dynamics.strategy=none --dataset " +
+                       quoted(dataset.string()) + " --out " + quoted(scratch(name).string()) + " " +
+                       extra);
   }
 
   static inline std::unique_ptr<TempDir> dir_;
@@ -163,7 +167,9 @@ TEST_F(CliEndToEnd, DeterministicRunsAreIdentical) {
 
 TEST_F(CliEndToEnd, PlaybackRateFeedsInRecordedTime) {
   const auto out = scratch("playback");
-  const auto result = run_command(cli() + " run --playback-rate 2 --max-frames 60 --dataset " +
+  const auto result = run_command(cli() +
+                                  " run --set Dynamics.strategy=none --playback-rate 2 "
+                                  "--max-frames 60 --dataset " +
                                   quoted(sequence().string()) + " --out " + quoted(out.string()));
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const auto stats = read_json(out / "stats.json");
@@ -237,6 +243,19 @@ TEST_F(CliEndToEnd, UnorderedTimestampsNameTheList) {
   expect_clear_error(run_on(dataset, "out-unordered"), "rgb.txt");
 }
 
+// A fresh clone has no detector models: the default strategy must say which file is missing and
+// how to get it, before any frame is tracked.
+TEST_F(CliEndToEnd, DefaultStrategyWithoutModelsNamesTheMissingModel) {
+  const TempDir empty_models;
+  const auto result = run_command(cli() + " run --deterministic --set Semantics.modelsDir=" +
+                                  quoted(empty_models.path().string()) + " --dataset " +
+                                  quoted(sequence().string()) + " --out " +
+                                  quoted(scratch("out-no-models").string()));
+  expect_clear_error(result, empty_models.path().string());
+  EXPECT_NE(result.output.find("download_models.sh"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(scratch("out-no-models") / "trajectory.txt"));
+}
+
 TEST_F(CliEndToEnd, MissingDatasetIsAnError) {
   const auto result = run_on(scratch("does-not-exist"), "out-missing");
   EXPECT_NE(result.exit_code, 0);
@@ -245,8 +264,10 @@ TEST_F(CliEndToEnd, MissingDatasetIsAnError) {
 
 // --- real data from ../shared ----------------------------------------------------------------
 
+// The default strategy (the detector on every frame) on real data: needs the data and the models.
 void expect_clean_run_on_shared(const std::string& relative, const fs::path& out, int max_frames) {
   STILLSLAM_REQUIRE_SHARED(dataset, relative);
+  STILLSLAM_REQUIRE_SHARED(models, "models/yolox_nano");
   const auto result =
       run_command(cli() + " run --deterministic --max-frames " + std::to_string(max_frames) +
                   " --dataset " + quoted(dataset.string()) + " --out " + quoted(out.string()));

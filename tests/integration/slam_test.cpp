@@ -52,20 +52,35 @@ class SlamSequences : public ::testing::Test {
   static inline std::unique_ptr<TempDir> dir_;
 };
 
+// The synthetic rooms have nothing that moves: the SLAM core alone (Dynamics.strategy=none) is
+// what these tests measure, and they need no detector models.
+constexpr const char* kNoDetector = "--set Dynamics.strategy=none";
+
 TEST_F(SlamSequences, StaticRoomIsTrackedToMillimetres) {
-  const auto result = run(path("static"), "static-run");
+  const auto result = run(path("static"), "static-run", kNoDetector);
   EXPECT_EQ(result["stats"]["summary"]["tracked"], 300);
   EXPECT_EQ(result["stats"]["summary"]["lost"], 0);
   EXPECT_GT(result["stats"]["summary"]["tracker"]["keyframes"].get<double>(), 5);
   EXPECT_LE(result["metrics"]["ate"]["rmse"].get<double>(), 0.005);
 }
 
+void expect_identical_runs(const fs::path& a, const fs::path& b) {
+  EXPECT_EQ(read_text(a / "trajectory.txt"), read_text(b / "trajectory.txt"));
+  EXPECT_EQ(read_text(a / "keyframes.txt"), read_text(b / "keyframes.txt"));
+}
+
 TEST_F(SlamSequences, DeterministicModeReproducesBitForBit) {
-  run(path("static"), "det-a", "--max-frames 120");
-  run(path("static"), "det-b", "--max-frames 120");
-  EXPECT_EQ(read_text(path("det-a") / "trajectory.txt"),
-            read_text(path("det-b") / "trajectory.txt"));
-  EXPECT_EQ(read_text(path("det-a") / "keyframes.txt"), read_text(path("det-b") / "keyframes.txt"));
+  run(path("static"), "det-a", std::string(kNoDetector) + " --max-frames 120");
+  run(path("static"), "det-b", std::string(kNoDetector) + " --max-frames 120");
+  expect_identical_runs(path("det-a"), path("det-b"));
+}
+
+// The same with the default strategy: the detector and the dynamics stage on every frame.
+TEST_F(SlamSequences, DeterministicModeWithTheDetectorReproducesBitForBit) {
+  STILLSLAM_REQUIRE_SHARED(models, "models/yolox_nano");
+  run(path("static"), "det-detector-a", "--max-frames 60");
+  run(path("static"), "det-detector-b", "--max-frames 60");
+  expect_identical_runs(path("det-detector-a"), path("det-detector-b"));
 }
 
 TEST_F(SlamSequences, RelocalisesAfterThirtyBlackFrames) {
@@ -81,7 +96,7 @@ TEST_F(SlamSequences, RelocalisesAfterThirtyBlackFrames) {
   for (std::size_t i = 150; i < 180; ++i) {
     ASSERT_TRUE(cv::imwrite(colour.at(i).string(), black));
   }
-  const auto result = run(dataset, "blackout-run");
+  const auto result = run(dataset, "blackout-run", kNoDetector);
   const auto& frames = result["stats"]["frames"];
   ASSERT_EQ(frames.size(), 300u);
   for (std::size_t i = 150; i < 180; ++i) {
@@ -114,9 +129,8 @@ TEST_F(SlamSequences, RevisitedStartClosesALoopAndLowersTheAte) {
                                 "--seed 3 --out " +
                                 quoted(dataset.string()));
   ASSERT_EQ(made.exit_code, 0) << made.output;
-  // The room has no people: object detection would only cost time.
-  const auto closing = run(dataset, "loop-on", "--set Dynamics.strategy=none");
-  const auto open = run(dataset, "loop-off", "--set Dynamics.strategy=none --set Loop.enabled=0");
+  const auto closing = run(dataset, "loop-on", kNoDetector);
+  const auto open = run(dataset, "loop-off", std::string(kNoDetector) + " --set Loop.enabled=0");
   EXPECT_EQ(closing["stats"]["summary"]["lost"], 0);
   EXPECT_GE(closing["stats"]["summary"]["tracker"]["loops_closed"].get<double>(), 1.0);
   EXPECT_EQ(open["stats"]["summary"]["tracker"]["loops_closed"].get<double>(), 0.0);
