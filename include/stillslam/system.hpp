@@ -26,7 +26,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "stillslam/geometry/stamped_pose.hpp"
-#include "stillslam/system/tracking_state.hpp"
+#include "stillslam/interface/tracking_state.hpp"
 
 namespace stillslam {
 

@@ -7,9 +7,9 @@
 #include <opencv2/rgbd.hpp>
 
 #include "stillslam/camera/depth_registration.hpp"
+#include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/odometry/image_undistorter.hpp"
 #include "stillslam/settings/settings.hpp"
-#include "stillslam/system/rgbd_tracker.hpp"
 
 namespace stillslam {
 

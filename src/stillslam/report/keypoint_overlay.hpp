@@ -3,7 +3,7 @@
 // rejected ones red, and the outline of the ground-truth moving objects when there are any.
 #include <opencv2/core.hpp>
 
-#include "stillslam/system/rgbd_tracker.hpp"
+#include "stillslam/interface/rgbd_tracker.hpp"
 
 namespace stillslam {
 

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/io/ground_truth_masks.hpp"
-#include "stillslam/system/rgbd_tracker.hpp"
 
 namespace stillslam {
 

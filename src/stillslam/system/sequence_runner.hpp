@@ -6,9 +6,9 @@
 #include <map>
 #include <optional>
 
+#include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/io/ground_truth_masks.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
-#include "stillslam/system/rgbd_tracker.hpp"
 #include "stillslam/system/run_statistics.hpp"
 
 namespace stillslam {

@@ -5,12 +5,12 @@
 #include <memory>
 
 #include "stillslam/dynamics/dynamic_rejection.hpp"
+#include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/loop/keyframe_database.hpp"
 #include "stillslam/loop/loop_settings.hpp"
 #include "stillslam/loop/vocabulary.hpp"
 #include "stillslam/map/map.hpp"
 #include "stillslam/mapping/mapping_settings.hpp"
-#include "stillslam/system/rgbd_tracker.hpp"
 #include "stillslam/tracking/frame_builder.hpp"
 #include "stillslam/tracking/tracking_settings.hpp"
 

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <memory>
 
+#include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/map/camera_rig.hpp"
 #include "stillslam/settings/settings.hpp"
-#include "stillslam/system/rgbd_tracker.hpp"
 
 namespace stillslam {
 

@@ -7,11 +7,11 @@
 #include <optional>
 #include <vector>
 
+#include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/loop/keyframe_database.hpp"
 #include "stillslam/loop/vocabulary.hpp"
 #include "stillslam/map/map.hpp"
 #include "stillslam/matching/landmark_matcher.hpp"
-#include "stillslam/system/rgbd_tracker.hpp"
 #include "stillslam/tracking/keyframe_policy.hpp"
 #include "stillslam/tracking/local_map_tracker.hpp"
 #include "stillslam/tracking/relocalizer.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 // What `stillslam run` drives: anything that takes RGB-D frames in order and returns a pose.
-// The cv::rgbd odometry baseline implements it today; the SLAM system implements it next.
+// The cv::rgbd odometry baseline (odometry/) and the SLAM system (tracking/, system/) implement
+// it; it lives below both and below the report that draws what they return.
 #include <map>
 #include <optional>
 #include <string>
@@ -8,8 +9,8 @@
 #include <vector>
 
 #include "stillslam/geometry/se3.hpp"
+#include "stillslam/interface/tracking_state.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
-#include "stillslam/system/tracking_state.hpp"
 
 namespace stillslam {
 
