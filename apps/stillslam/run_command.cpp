@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "commands.hpp"
@@ -10,6 +11,7 @@
 #include "stillslam/system/progress_display.hpp"
 #include "stillslam/system/run_outputs.hpp"
 #include "stillslam/system/tracker_factory.hpp"
+#include "stillslam/util/termination_signals.hpp"
 
 namespace stillslam::cli {
 namespace {
@@ -24,9 +26,12 @@ struct RunArguments {
   std::string tracker;
   std::vector<std::string> overrides;
   std::filesystem::path draw_dynamics;
+  BadFramePolicy bad_frames = BadFramePolicy::skip;
 };
 
 void execute(const RunArguments& args) {
+  // First, before any thread exists: SIGINT/SIGTERM then end the run after its frame.
+  const TerminationSignals signals;
   auto overrides = args.overrides;
   if (!args.tracker.empty()) {
     overrides.push_back("Run.tracker=" + args.tracker);
@@ -40,7 +45,7 @@ void execute(const RunArguments& args) {
   const RgbdImageExpectations expect{
       settings.camera.camera.width(), settings.camera.camera.height(),
       settings.depth.depth_map_factor, settings.camera.colour_order_rgb};
-  std::filesystem::create_directories(args.out);
+  prepare_output_folder(args.out);
 
   auto tracker = make_tracker(settings, args.deterministic,
                               resolve_vocabulary_file(settings, STILLSLAM_DEFAULT_VOCABULARY));
@@ -52,6 +57,8 @@ void execute(const RunArguments& args) {
     options.playback_rate = args.playback_rate;
   }
   options.prefetch_frames = static_cast<std::size_t>(settings.run.prefetch_frames);
+  options.bad_frames = args.bad_frames;
+  options.stop = signals.stop_token();
   // A sequence with ground-truth dynamic masks (dynaug's masks.txt) gets its keypoint
   // rejection scored in stats.json.
   options.ground_truth_masks = GroundTruthMasks::find(args.dataset);
@@ -79,6 +86,11 @@ void execute(const RunArguments& args) {
   }
   const auto metrics = write_run_outputs(args.out, output, description, dataset.ground_truth());
   std::cout << summary_line(output, metrics) << '\n';
+  if (const int signal = signals.received(); signal != 0) {
+    std::cout << "interrupted: the files hold the " << output.statistics.frames().size()
+              << " frames tracked before the signal\n";
+    throw CLI::RuntimeError(128 + signal);  // the shell's code for a run ended by a signal
+  }
 }
 
 }  // namespace
@@ -110,6 +122,14 @@ void add_run_command(CLI::App& app) {
   run->add_option("--draw-dynamics", args->draw_dynamics,
                   "write a PNG per frame to this folder: kept keypoints green, rejected red, "
                   "ground-truth moving objects outlined (when the sequence has masks.txt)");
+  run->add_option("--on-bad-frame", args->bad_frames,
+                  "a frame whose images cannot be used (missing, truncated, wrong size or "
+                  "type): skip it, named in the log and in stats.json's \"skipped\" (default), "
+                  "or fail the run at the first one")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, BadFramePolicy>{{"skip", BadFramePolicy::skip},
+                                                {"fail", BadFramePolicy::fail}},
+          CLI::ignore_case));
   playback->excludes(run->get_option("--deterministic"));
   run->callback([args] { execute(*args); });
 }

@@ -2,9 +2,12 @@
 // kind of broken input giving a clear error that names the file and a non-zero exit.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
 
@@ -27,11 +30,6 @@ std::size_t count_pose_lines(const fs::path& file) {
     }
   }
   return lines;
-}
-
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::trunc);
-  out << text;
 }
 
 // One synthetic sequence shared by the tests of this file (rendering it is the slow part).
@@ -205,15 +203,15 @@ TEST_F(CliEndToEnd, InvalidSettingsValueNamesTheKey) {
   expect_clear_error(run_on(dataset, "out-bad-settings"), "DepthMapFactor");
 }
 
-TEST_F(CliEndToEnd, MissingImageNamesTheFile) {
+TEST_F(CliEndToEnd, MissingImageFailsTheRunWhenAskedTo) {
   const auto dataset = copy_of_sequence("missing-image");
   const auto first_rgb = *fs::directory_iterator(dataset / "rgb");
   const auto name = first_rgb.path().filename().string();
   fs::remove(first_rgb.path());
-  expect_clear_error(run_on(dataset, "out-missing-image"), name);
+  expect_clear_error(run_on(dataset, "out-missing-image", "--on-bad-frame fail"), name);
 }
 
-TEST_F(CliEndToEnd, CorruptImageNamesTheFile) {
+TEST_F(CliEndToEnd, CorruptImageFailsTheRunWhenAskedTo) {
   const auto dataset = copy_of_sequence("corrupt-image");
   std::vector<fs::path> depth_files;
   for (const auto& entry : fs::directory_iterator(dataset / "depth")) {
@@ -222,7 +220,16 @@ TEST_F(CliEndToEnd, CorruptImageNamesTheFile) {
   std::sort(depth_files.begin(), depth_files.end());
   const auto victim = depth_files.at(3);
   write_text(victim, "this is not a PNG");
-  expect_clear_error(run_on(dataset, "out-corrupt-image"), victim.filename().string());
+  expect_clear_error(run_on(dataset, "out-corrupt-image", "--on-bad-frame fail"),
+                     victim.filename().string());
+}
+
+TEST_F(CliEndToEnd, EveryFrameBadIsAnError) {
+  const auto dataset = copy_of_sequence("all-bad");
+  for (const auto& entry : fs::directory_iterator(dataset / "depth")) {
+    write_text(entry.path(), "this is not a PNG");
+  }
+  expect_clear_error(run_on(dataset, "out-all-bad"), "every one of the 20 frames was skipped");
 }
 
 TEST_F(CliEndToEnd, UnorderedTimestampsNameTheList) {
@@ -260,6 +267,123 @@ TEST_F(CliEndToEnd, MissingDatasetIsAnError) {
   const auto result = run_on(scratch("does-not-exist"), "out-missing");
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.output.find("does-not-exist"), std::string::npos) << result.output;
+}
+
+// --- a long recording with bad frames and a gap --------------------------------------------
+
+// The frames of a TUM list file, with column 0 (and `second_column`, when >= 0) as timestamps:
+// rows with first timestamp in [remove_from, remove_to) are dropped, and later ones moved `shift`
+// seconds on, as if the recording had paused (comments are kept).
+void rewrite_timestamps(const fs::path& file, double remove_from, double remove_to, double shift,
+                        int second_column = -1) {
+  std::istringstream lines(read_text(file));
+  std::string text;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#') {
+      text += line + "\n";
+      continue;
+    }
+    std::istringstream fields(line);
+    std::vector<std::string> columns;
+    for (std::string field; fields >> field;) {
+      columns.push_back(field);
+    }
+    const double timestamp = std::stod(columns.at(0));
+    if (timestamp >= remove_from && timestamp < remove_to) {
+      continue;
+    }
+    if (timestamp >= remove_to) {
+      for (const int column : {0, second_column}) {
+        if (column >= 0) {
+          columns.at(static_cast<std::size_t>(column)) = fmt::format(
+              "{:.6f}", std::stod(columns.at(static_cast<std::size_t>(column))) + shift);
+        }
+      }
+    }
+    std::string joined;
+    for (const auto& column : columns) {
+      joined += (joined.empty() ? "" : " ") + column;
+    }
+    text += joined + "\n";
+  }
+  write_text(file, text);
+}
+
+std::vector<std::pair<double, std::string>> associated_frames(const fs::path& dataset) {
+  std::istringstream lines(read_text(dataset / "associations.txt"));
+  std::vector<std::pair<double, std::string>> frames;
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.empty() && line[0] != '#') {
+      std::istringstream fields(line);
+      double timestamp = 0.0;
+      std::string colour;
+      fields >> timestamp >> colour;
+      frames.emplace_back(timestamp, colour);
+    }
+  }
+  return frames;
+}
+
+// Issue 16, bad frames: one truncated JPEG, one 8-bit depth, one missing depth file and a
+// 5-second gap (frames 60-89 missing, the clock moved on by 4 s more). The run goes to the end,
+// names each bad file in the log and in stats.json, relocalises after the gap and tracks every
+// good frame.
+TEST_F(CliEndToEnd, BadFramesAreSkippedByNameAndAGapIsRelocalised) {
+  const auto dataset = scratch("bad-frames");
+  fs::copy(sequence(), dataset, fs::copy_options::recursive);
+  const auto frames = associated_frames(dataset);
+  ASSERT_EQ(frames.size(), 150u);
+  const auto colour_of = [&](std::size_t i) { return dataset / frames.at(i).second; };
+  const auto depth_of = [&](std::size_t i) { return dataset / "depth" / colour_of(i).filename(); };
+
+  const fs::path truncated = colour_of(20);
+  const cv::Mat colour = cv::imread(truncated.string());
+  std::vector<unsigned char> jpeg;
+  ASSERT_TRUE(cv::imencode(".jpg", colour, jpeg));
+  jpeg.resize(jpeg.size() / 2);
+  write_text(truncated, std::string(jpeg.begin(), jpeg.end()));
+  ASSERT_FALSE(cv::imread(truncated.string()).empty()) << "OpenCV decodes half a JPEG silently";
+
+  const fs::path shallow = depth_of(40);
+  cv::Mat eight_bit;
+  cv::imread(shallow.string(), cv::IMREAD_UNCHANGED).convertTo(eight_bit, CV_8U, 1.0 / 256.0);
+  ASSERT_TRUE(cv::imwrite(shallow.string(), eight_bit));
+
+  const fs::path missing = depth_of(50);
+  fs::remove(missing);
+
+  const double gap_from = frames.at(60).first;
+  const double gap_to = frames.at(90).first;
+  rewrite_timestamps(dataset / "associations.txt", gap_from, gap_to, 4.0, 2);
+  rewrite_timestamps(dataset / "groundtruth.txt", gap_from, gap_to, 4.0);
+  rewrite_timestamps(dataset / "masks.txt", gap_from, gap_to, 4.0);
+
+  const auto result = run_on(dataset, "out-bad-frames");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  for (const auto& bad : {truncated, shallow, missing}) {
+    EXPECT_NE(result.output.find(bad.string()), std::string::npos) << bad << result.output;
+  }
+  const auto stats = read_json(scratch("out-bad-frames") / "stats.json");
+  ASSERT_EQ(stats["skipped"].size(), 3u) << stats["skipped"].dump(1);
+  EXPECT_EQ(stats["skipped"][0]["file"], truncated.string());
+  EXPECT_NE(stats["skipped"][0]["problem"].get<std::string>().find("truncated JPEG"),
+            std::string::npos);
+  EXPECT_EQ(stats["skipped"][1]["file"], shallow.string());
+  EXPECT_NE(stats["skipped"][1]["problem"].get<std::string>().find("8-bit unsigned"),
+            std::string::npos);
+  EXPECT_EQ(stats["skipped"][2]["file"], missing.string());
+  EXPECT_EQ(stats["skipped"][2]["problem"], "image file does not exist");
+  EXPECT_EQ(stats["summary"]["skipped"], 3);
+
+  // 150 frames less the 30 of the gap and the 3 bad ones: every one tracked.
+  EXPECT_EQ(stats["frames"].size(), 117u);
+  EXPECT_EQ(stats["summary"]["tracked"], 117);
+  EXPECT_GE(stats["summary"]["tracker"]["relocalisations"].get<double>(), 1.0);
+  const auto metrics = read_json(scratch("out-bad-frames") / "metrics.json");
+  EXPECT_EQ(metrics["ate"]["pairs"], 117);
+  EXPECT_LT(metrics["ate"]["rmse"].get<double>(), 0.005);
+  std::cout << "[ bad frames ] ATE " << metrics["ate"]["rmse"].get<double>() << " m, "
+            << stats["summary"]["tracker"]["relocalisations"] << " relocalisation(s)\n";
 }
 
 // --- real data from ../shared ----------------------------------------------------------------

@@ -30,7 +30,7 @@ TEST_P(FramePrefetcherDepth, DeliversEveryFrameOfTheRangeInOrder) {
   for (std::size_t expected = 5; expected < 42; ++expected) {
     const auto frame = prefetcher.next();
     ASSERT_TRUE(frame.has_value());
-    EXPECT_EQ(frame->index, expected);
+    EXPECT_EQ(index_of(*frame), expected);
   }
   EXPECT_FALSE(prefetcher.next().has_value());
   EXPECT_FALSE(prefetcher.next().has_value());  // the end stays the end
@@ -47,7 +47,7 @@ TEST_P(FramePrefetcherDepth, RethrowsTheLoadErrorAtTheFailingFrameAfterEarlierFr
   for (std::size_t expected = 3; expected < 7; ++expected) {
     const auto frame = prefetcher.next();
     ASSERT_TRUE(frame.has_value());
-    EXPECT_EQ(frame->index, expected);
+    EXPECT_EQ(index_of(*frame), expected);
   }
   EXPECT_THAT([&] { (void)prefetcher.next(); },
               ::testing::ThrowsMessage<Error>(HasSubstr("frame7.png: cannot be decoded")));
@@ -80,7 +80,7 @@ TEST(FramePrefetcher, NeverLoadsMoreThanTheBoundAhead) {
     changed.wait(lock, [&] { return started >= 2; });
     EXPECT_EQ(started, 2U);
   }
-  ASSERT_EQ(prefetcher.next()->index, 0U);
+  ASSERT_EQ(index_of(*prefetcher.next()), 0U);
   {
     std::unique_lock lock(mutex);
     changed.wait(lock, [&] { return started >= 3; });
@@ -107,28 +107,51 @@ TEST(FramePrefetcher, WalksARealDatasetAndRejectsARangeOutsideIt) {
   const auto root = test::write_fake_tum(dir, test::three_fake_frames(), true);
   const auto dataset = RgbdDataset::open_tum(root);
   const RgbdImageExpectations expect{test::kFakeWidth, test::kFakeHeight, 5000.0, true};
-  FramePrefetcher prefetcher(dataset, expect, 1, 3, 2);
+  FramePrefetcher prefetcher(dataset, expect, 1, 3, 2, BadFramePolicy::fail);
   const auto first = prefetcher.next();
   ASSERT_TRUE(first.has_value());
-  EXPECT_EQ(first->index, 1U);
-  EXPECT_EQ(first->colour.type(), CV_8UC3);
-  EXPECT_EQ(prefetcher.next()->index, 2U);
+  EXPECT_EQ(index_of(*first), 1U);
+  EXPECT_EQ(std::get<RgbdFrame>(*first).colour.type(), CV_8UC3);
+  EXPECT_EQ(index_of(*prefetcher.next()), 2U);
   EXPECT_FALSE(prefetcher.next().has_value());
-  EXPECT_THAT([&] { FramePrefetcher outside(dataset, expect, 0, 4, 2); },
+  EXPECT_THAT([&] { FramePrefetcher outside(dataset, expect, 0, 4, 2, BadFramePolicy::fail); },
               ::testing::ThrowsMessage<Error>(HasSubstr("frame range [0, 4) is outside the 3")));
 }
 
-TEST(FramePrefetcher, ImageErrorSurfacesAtItsFrame) {
+// Three fake frames, the depth image of frame 1 garbage.
+class FramePrefetcherBadDepth : public ::testing::Test {
+ protected:
+  void SetUp() override { test::write_file(dataset.record(1).depth_path, "garbage"); }
+
   test::TempDir dir;
-  const auto root = test::write_fake_tum(dir, test::three_fake_frames(), true);
-  const auto dataset = RgbdDataset::open_tum(root);
-  test::write_file(dataset.record(1).depth_path, "garbage");
-  const RgbdImageExpectations expect{test::kFakeWidth, test::kFakeHeight, 5000.0, true};
-  FramePrefetcher prefetcher(dataset, expect, 0, 3, 4);
-  EXPECT_EQ(prefetcher.next()->index, 0U);
+  RgbdDataset dataset =
+      RgbdDataset::open_tum(test::write_fake_tum(dir, test::three_fake_frames(), true));
+  RgbdImageExpectations expect{test::kFakeWidth, test::kFakeHeight, 5000.0, true};
+};
+
+TEST_F(FramePrefetcherBadDepth, ImageErrorSurfacesAtItsFrame) {
+  FramePrefetcher prefetcher(dataset, expect, 0, 3, 4, BadFramePolicy::fail);
+  EXPECT_EQ(index_of(*prefetcher.next()), 0U);
   EXPECT_THAT([&] { (void)prefetcher.next(); },
               ::testing::ThrowsMessage<Error>(
                   HasSubstr(dataset.record(1).depth_path.string() + ": cannot be decoded")));
+}
+
+TEST_F(FramePrefetcherBadDepth, SkipPolicyHandsOutTheBadFrameAndGoesOn) {
+  FramePrefetcher prefetcher(dataset, expect, 0, 3, 4, BadFramePolicy::skip);
+  EXPECT_TRUE(std::holds_alternative<RgbdFrame>(*prefetcher.next()));
+  const auto bad = prefetcher.next();
+  ASSERT_TRUE(bad.has_value());
+  ASSERT_TRUE(std::holds_alternative<BadFrame>(*bad));
+  const auto& skipped = std::get<BadFrame>(*bad);
+  EXPECT_EQ(skipped.index, 1U);
+  EXPECT_EQ(skipped.timestamp, dataset.record(1).timestamp);
+  EXPECT_EQ(skipped.file, dataset.record(1).depth_path);
+  EXPECT_THAT(skipped.problem, HasSubstr("cannot be decoded"));
+  const auto last = prefetcher.next();
+  ASSERT_TRUE(last.has_value());
+  EXPECT_EQ(std::get<RgbdFrame>(*last).index, 2U);
+  EXPECT_FALSE(prefetcher.next().has_value());
 }
 
 }  // namespace

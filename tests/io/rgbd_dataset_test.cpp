@@ -6,6 +6,7 @@
 #include <cctype>
 #include <fstream>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "fake_tum_dataset.hpp"
@@ -219,11 +220,11 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenListCase{"association_missing_colour_image",
                        "associations.txt",
                        "100.000000 rgb/absent.png 100.010000 depth/100.010000.png\n",
-                       {"line 1: colour image 'rgb/absent.png' does not exist"}},
+                       {"none of the 1 listed colour images exists", "rgb/absent.png"}},
         BrokenListCase{"association_missing_depth_image",
                        "associations.txt",
                        "# comment\n100.000000 rgb/100.000000.png 100.010000 depth/absent.png\n",
-                       {"line 2: depth image 'depth/absent.png' does not exist"}},
+                       {"none of the 1 listed depth images exists", "depth/absent.png"}},
         BrokenListCase{"association_empty", "associations.txt", "# nothing\n", {"lists no frames"}},
         BrokenListCase{"rgb_unordered",
                        "rgb.txt",
@@ -232,7 +233,7 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenListCase{"rgb_missing_image",
                        "rgb.txt",
                        "100.000000 rgb/gone.png\n",
-                       {"line 1: colour image 'rgb/gone.png' does not exist"}},
+                       {"none of the 1 listed colour images exists", "rgb/gone.png"}},
         BrokenListCase{
             "depth_malformed", "depth.txt", "# depth\n100.010000\n", {"line 2: expected 2 values"}},
         BrokenListCase{"depth_empty", "depth.txt", "# depth maps\n", {"lists no images"}}),
@@ -279,7 +280,53 @@ TEST_F(BrokenImage, UndecodableColour) {
 
 TEST_F(BrokenImage, TruncatedDepth) {
   std::filesystem::resize_file(depth(), 40);
-  expect_load_error({depth().string(), "cannot be decoded"});
+  expect_load_error({depth().string(), "truncated PNG", "IEND"});
+}
+
+// libjpeg decodes a JPEG cut short without an error (the missing rows come out grey), so the
+// missing end-of-image marker is what finds it.
+TEST_F(BrokenImage, TruncatedJpegColour) {
+  const auto jpeg = colour().parent_path() / "cut.jpg";
+  cv::Mat big;
+  cv::resize(test::fake_colour(0), big, cv::Size(test::kFakeWidth, test::kFakeHeight));
+  ASSERT_TRUE(cv::imwrite(jpeg.string(), big));
+  const auto size = std::filesystem::file_size(jpeg);
+  std::filesystem::resize_file(jpeg, size * 2 / 3);
+  ASSERT_FALSE(cv::imread(jpeg.string()).empty()) << "OpenCV decodes the cut file silently";
+  std::filesystem::rename(jpeg, colour());
+  expect_load_error({colour().string(), "truncated JPEG", "end-of-image marker"});
+}
+
+TEST_F(BrokenImage, JpegPaddedWithZerosAfterItsEndIsComplete) {
+  const auto jpeg = colour().parent_path() / "padded.jpg";
+  ASSERT_TRUE(cv::imwrite(jpeg.string(), test::fake_colour(0)));
+  {
+    std::ofstream out(jpeg, std::ios::binary | std::ios::app);
+    out << std::string(7, '\0');
+  }
+  std::filesystem::rename(jpeg, colour());
+  EXPECT_EQ(dataset_.load(0, kFakeExpect).colour.type(), CV_8UC3);
+}
+
+TEST_F(BrokenImage, EmptyFile) {
+  std::filesystem::resize_file(colour(), 0);
+  expect_load_error({colour().string(), "empty (0 bytes)"});
+}
+
+// One missing image among good ones is that frame's problem, found when it is loaded; under
+// BadFramePolicy::skip it becomes a BadFrame naming the file.
+TEST_F(BrokenImage, MissingDepthIsTheBadFrameOfItsIndex) {
+  std::filesystem::remove(dataset_.record(1).depth_path);
+  const auto reopened = RgbdDataset::open_tum(root_);
+  EXPECT_EQ(reopened.size(), 3U);
+  expect_error([&] { (void)reopened.load(1, kFakeExpect, BadFramePolicy::fail); },
+               {reopened.record(1).depth_path.string(), "does not exist"});
+  const LoadedFrame skipped = reopened.load(1, kFakeExpect, BadFramePolicy::skip);
+  ASSERT_TRUE(std::holds_alternative<BadFrame>(skipped));
+  EXPECT_EQ(std::get<BadFrame>(skipped).file, reopened.record(1).depth_path);
+  EXPECT_EQ(std::get<BadFrame>(skipped).problem, "image file does not exist");
+  EXPECT_TRUE(
+      std::holds_alternative<RgbdFrame>(reopened.load(2, kFakeExpect, BadFramePolicy::skip)));
 }
 
 TEST_F(BrokenImage, ColourOfWrongSize) {

@@ -27,4 +27,9 @@ inline std::string read_text(const std::filesystem::path& file) {
   return buffer.str();
 }
 
+inline void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::trunc);
+  out << text;
+}
+
 }  // namespace stillslam::test

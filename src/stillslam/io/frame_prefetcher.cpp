@@ -19,11 +19,13 @@ std::size_t checked_first(const RgbdDataset& dataset, std::size_t first, std::si
 }  // namespace
 
 FramePrefetcher::FramePrefetcher(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
-                                 std::size_t first, std::size_t last, std::size_t prefetch)
-    : loader_([&dataset, expect](std::size_t index) { return dataset.load(index, expect); },
+                                 std::size_t first, std::size_t last, std::size_t prefetch,
+                                 BadFramePolicy bad_frames)
+    : loader_([&dataset, expect,
+               bad_frames](std::size_t index) { return dataset.load(index, expect, bad_frames); },
               checked_first(dataset, first, last), last, prefetch) {}
 
-FramePrefetcher::FramePrefetcher(std::function<RgbdFrame(std::size_t)> load, std::size_t first,
+FramePrefetcher::FramePrefetcher(std::function<LoadedFrame(std::size_t)> load, std::size_t first,
                                  std::size_t last, std::size_t prefetch)
     : loader_(std::move(load), first, last, prefetch) {}
 

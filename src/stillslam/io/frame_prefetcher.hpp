@@ -1,6 +1,7 @@
 #pragma once
 // Walks the frames [first, last) of an RGB-D dataset in order, decoding up to `prefetch`
-// frames ahead on a background thread (0 = decode inline when next() is called).
+// frames ahead on a background thread (0 = decode inline when next() is called). A frame whose
+// images cannot be used comes out as its BadFrame under BadFramePolicy::skip.
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -15,17 +16,18 @@ class FramePrefetcher {
   // `dataset` must outlive the prefetcher. Throws Error when [first, last) is not a range of
   // the dataset's frames.
   FramePrefetcher(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
-                  std::size_t first, std::size_t last, std::size_t prefetch);
+                  std::size_t first, std::size_t last, std::size_t prefetch,
+                  BadFramePolicy bad_frames);
   // Any frame source (tests, synthetic data): `load(i)` for i in [first, last).
-  FramePrefetcher(std::function<RgbdFrame(std::size_t)> load, std::size_t first, std::size_t last,
+  FramePrefetcher(std::function<LoadedFrame(std::size_t)> load, std::size_t first, std::size_t last,
                   std::size_t prefetch);
 
   // The next frame, or nullopt at the end. A frame that failed to load rethrows its Error here,
   // after all earlier frames were returned; the sequence ends with it.
-  std::optional<RgbdFrame> next() { return loader_.next(); }
+  std::optional<LoadedFrame> next() { return loader_.next(); }
 
  private:
-  BackgroundLoader<RgbdFrame> loader_;
+  BackgroundLoader<LoadedFrame> loader_;
 };
 
 }  // namespace stillslam

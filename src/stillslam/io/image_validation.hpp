@@ -1,12 +1,33 @@
 #pragma once
-// Decoding and checking the image files of a sequence. Every failure is an Error naming the
-// image file and what is wrong with it.
+// Decoding and checking the image files of a sequence. Every failure is an ImageError naming
+// the image file and what is wrong with it. A JPEG or PNG file that ends before its end marker
+// (a truncated copy, a recording cut short) is an error too, although the decoders return the
+// rows they got (libjpeg only warns).
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include <opencv2/core.hpp>
 
+#include "stillslam/util/error.hpp"
+
 namespace stillslam {
+
+// An image file that cannot be used as a frame's image: missing, undecodable, truncated, of the
+// wrong size or type. A run may skip the frame (its other frames are fine), so the file and the
+// problem are kept apart as well as in the message.
+class ImageError : public Error {
+ public:
+  ImageError(std::filesystem::path file, std::string problem)
+      : Error(file, problem), file_(std::move(file)), problem_(std::move(problem)) {}
+
+  [[nodiscard]] const std::filesystem::path& file() const { return file_; }
+  [[nodiscard]] const std::string& problem() const { return problem_; }
+
+ private:
+  std::filesystem::path file_;
+  std::string problem_;
+};
 
 struct ColourImages {
   cv::Mat bgr;   // CV_8UC3, channel order as cv::imread gives it

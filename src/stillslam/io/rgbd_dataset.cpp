@@ -1,5 +1,7 @@
 #include "stillslam/io/rgbd_dataset.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "stillslam/io/image_validation.hpp"
@@ -15,15 +17,22 @@ struct ListedImage {
   std::filesystem::path path;  // absolute
 };
 
-std::filesystem::path listed_image(const std::filesystem::path& root,
-                                   const std::filesystem::path& list, std::size_t line,
-                                   const std::string& relative, const char* what) {
-  const auto path = (root / relative).lexically_normal();
-  if (!std::filesystem::is_regular_file(path)) {
-    throw Error(list, fmt::format("line {}: {} image '{}' does not exist ({})", line, what,
-                                  relative, path.string()));
+std::filesystem::path listed_image(const std::filesystem::path& root, const std::string& relative) {
+  return (root / relative).lexically_normal();
+}
+
+// A list none of whose images exists names the wrong folder (or a dataset not unpacked); a few
+// missing images are bad frames, reported when the run reaches them.
+void require_some_image(const std::filesystem::path& list,
+                        const std::vector<std::filesystem::path>& images, const char* what) {
+  if (!images.empty() &&
+      std::none_of(images.begin(), images.end(), [](const std::filesystem::path& image) {
+        return std::filesystem::is_regular_file(image);
+      })) {
+    throw Error(list, fmt::format("none of the {} listed {} images exists (the first would be "
+                                  "{}): is this the dataset's folder?",
+                                  images.size(), what, images.front().string()));
   }
-  return path;
 }
 
 std::vector<RgbdFrameRecord> read_associations(const std::filesystem::path& root,
@@ -47,26 +56,36 @@ std::vector<RgbdFrameRecord> read_associations(const std::filesystem::path& root
     }
     previous_depth_timestamp = record.depth_timestamp;
     previous_line = entry.line;
-    record.colour_path = listed_image(root, list, entry.line, entry.fields[0], "colour");
-    record.depth_path = listed_image(root, list, entry.line, entry.fields[2], "depth");
+    record.colour_path = listed_image(root, entry.fields[0]);
+    record.depth_path = listed_image(root, entry.fields[2]);
     records.push_back(std::move(record));
   }
   if (records.empty()) {
     throw Error(list, "lists no frames");
   }
+  std::vector<std::filesystem::path> colour;
+  std::vector<std::filesystem::path> depth;
+  for (const auto& record : records) {
+    colour.push_back(record.colour_path);
+    depth.push_back(record.depth_path);
+  }
+  require_some_image(list, colour, "colour");
+  require_some_image(list, depth, "depth");
   return records;
 }
 
 std::vector<ListedImage> read_image_list(const std::filesystem::path& root,
                                          const std::filesystem::path& list, const char* what) {
   std::vector<ListedImage> images;
+  std::vector<std::filesystem::path> paths;
   for (const auto& entry : read_tum_list(list, 1)) {
-    images.push_back(
-        {entry.timestamp, listed_image(root, list, entry.line, entry.fields[0], what)});
+    images.push_back({entry.timestamp, listed_image(root, entry.fields[0])});
+    paths.push_back(images.back().path);
   }
   if (images.empty()) {
     throw Error(list, "lists no images");
   }
+  require_some_image(list, paths, what);
   return images;
 }
 
@@ -160,6 +179,19 @@ RgbdFrame RgbdDataset::load(std::size_t index, const RgbdImageExpectations& expe
   frame.depth =
       read_depth_image(record.depth_path, expect.width, expect.height, expect.depth_map_factor);
   return frame;
+}
+
+LoadedFrame RgbdDataset::load(std::size_t index, const RgbdImageExpectations& expect,
+                              BadFramePolicy policy) const {
+  try {
+    return load(index, expect);
+  } catch (const ImageError& error) {
+    if (policy == BadFramePolicy::fail) {
+      throw;
+    }
+    const RgbdFrameRecord& bad = record(index);
+    return BadFrame{bad.index, bad.timestamp, error.file(), error.problem()};
+  }
 }
 
 }  // namespace stillslam

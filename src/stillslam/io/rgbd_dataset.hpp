@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <variant>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -39,12 +41,31 @@ struct RgbdFrame {
   std::filesystem::path depth_path;
 };
 
+// A frame whose images cannot be used (ImageError): the run reports it and goes on.
+struct BadFrame {
+  std::size_t index = 0;
+  double timestamp = 0.0;
+  std::filesystem::path file;  // the image that is missing, truncated, of the wrong size, ...
+  std::string problem;
+};
+
+using LoadedFrame = std::variant<RgbdFrame, BadFrame>;
+
+[[nodiscard]] inline std::size_t index_of(const LoadedFrame& frame) {
+  return std::visit([](const auto& either) { return either.index; }, frame);
+}
+
+// What a run does with a bad frame: skip it (reported, the run goes on) or fail (the frame's
+// ImageError ends the run).
+enum class BadFramePolicy { skip, fail };
+
 class RgbdDataset {
  public:
   // Opens a TUM-layout folder. Uses associations.txt when present, otherwise associates rgb.txt
   // and depth.txt exactly like TUM's associate.py (offset 0, max_difference seconds).
   // Throws Error naming the file for a missing folder, missing lists, malformed lines,
-  // unordered or duplicate timestamps, listed images that do not exist, and an empty result.
+  // unordered or duplicate timestamps, an empty result, and lists none of whose images exist
+  // (a wrong folder). A single missing image is the bad frame of load().
   static RgbdDataset open_tum(const std::filesystem::path& root, double max_difference = 0.02);
 
   [[nodiscard]] const std::filesystem::path& root() const { return root_; }
@@ -59,6 +80,10 @@ class RgbdDataset {
   // Decodes and validates one frame. Throws Error naming the image file for a missing file,
   // undecodable data, wrong size or type, non-16-bit depth, or a depth image with no valid pixel.
   [[nodiscard]] RgbdFrame load(std::size_t index, const RgbdImageExpectations& expect) const;
+  // load(), with an ImageError turned into the BadFrame it describes under BadFramePolicy::skip
+  // (rethrown under fail).
+  [[nodiscard]] LoadedFrame load(std::size_t index, const RgbdImageExpectations& expect,
+                                 BadFramePolicy policy) const;
 
  private:
   std::filesystem::path root_;

@@ -73,6 +73,9 @@ struct RunSettings {
   // Mapping.finalBundleAdjustment: one global bundle adjustment of the whole map when the run
   // ends, before the trajectory is written (every frame's pose follows its keyframe).
   bool final_bundle_adjustment = true;
+  // Tracking.maxFrameGap (s): consecutive frames further apart mean missing frames, and the
+  // next one is relocalised instead of tracked from the last pose.
+  double max_frame_gap_s = 1.0;
 };
 
 struct Settings {

@@ -285,6 +285,11 @@ std::vector<SettingKey> make_keys() {
       "Mapping.finalBundleAdjustment",
       "1 = a global bundle adjustment of the whole map when the run ends (default), 0 = none",
       &RunSettings::final_bundle_adjustment));
+  keys.push_back(real_key(
+      "Tracking.maxFrameGap", {},
+      "consecutive frames further apart than this (s) mean missing frames: the next one is "
+      "relocalised instead of tracked from the last pose, > 0",
+      kPositive, [](auto& s) -> auto& { return s.run.max_frame_gap_s; }));
   keys.push_back(threshold_mode_key());
   keys.push_back(int_key(
       "Run.prefetchFrames", "frames decoded ahead on a background thread, 0 = decode inline",

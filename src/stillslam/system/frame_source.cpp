@@ -11,10 +11,10 @@ namespace {
 class SequentialFrameSource final : public FrameSource {
  public:
   SequentialFrameSource(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
-                        FrameRange range, std::size_t prefetch)
-      : prefetcher_(dataset, expect, range.first, range.end, prefetch) {}
+                        FrameRange range, std::size_t prefetch, BadFramePolicy bad_frames)
+      : prefetcher_(dataset, expect, range.first, range.end, prefetch, bad_frames) {}
 
-  std::optional<RgbdFrame> next() override { return prefetcher_.next(); }
+  std::optional<LoadedFrame> next() override { return prefetcher_.next(); }
   [[nodiscard]] std::size_t dropped() const override { return 0; }
 
  private:
@@ -24,18 +24,18 @@ class SequentialFrameSource final : public FrameSource {
 class PlaybackFrameSource final : public FrameSource {
  public:
   PlaybackFrameSource(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
-                      FrameRange range, double rate)
-      : worker_([this, &dataset, expect, range, rate](const std::stop_token& stop) {
-          produce(stop, dataset, expect, range, rate);
+                      FrameRange range, double rate, BadFramePolicy bad_frames)
+      : worker_([this, &dataset, expect, range, rate, bad_frames](const std::stop_token& stop) {
+          produce(stop, dataset, expect, range, rate, bad_frames);
         }) {}
 
   ~PlaybackFrameSource() override { worker_.request_stop(); }
 
-  std::optional<RgbdFrame> next() override {
+  std::optional<LoadedFrame> next() override {
     std::unique_lock lock(mutex_);
     ready_.wait(lock, [this] { return slot_.has_value() || finished_; });
     if (slot_) {
-      std::optional<RgbdFrame> frame = std::move(slot_);
+      std::optional<LoadedFrame> frame = std::move(slot_);
       slot_.reset();
       return frame;
     }
@@ -52,7 +52,8 @@ class PlaybackFrameSource final : public FrameSource {
 
  private:
   void produce(const std::stop_token& stop, const RgbdDataset& dataset,
-               const RgbdImageExpectations& expect, FrameRange range, double rate) {
+               const RgbdImageExpectations& expect, FrameRange range, double rate,
+               BadFramePolicy bad_frames) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const double first_timestamp = dataset.record(range.first).timestamp;
@@ -65,7 +66,7 @@ class PlaybackFrameSource final : public FrameSource {
           std::unique_lock lock(mutex_);
           wake_.wait_until(lock, stop, due, [] { return false; });
         }
-        RgbdFrame frame = dataset.load(index, expect);
+        LoadedFrame frame = dataset.load(index, expect, bad_frames);
         std::scoped_lock lock(mutex_);
         if (slot_) {
           ++dropped_;  // the tracker was still busy with an older frame
@@ -85,7 +86,7 @@ class PlaybackFrameSource final : public FrameSource {
   mutable std::mutex mutex_;
   std::condition_variable ready_;
   std::condition_variable_any wake_;  // interruptible by the stop token
-  std::optional<RgbdFrame> slot_;
+  std::optional<LoadedFrame> slot_;
   std::size_t dropped_ = 0;
   bool finished_ = false;
   std::exception_ptr error_;
@@ -96,17 +97,19 @@ class PlaybackFrameSource final : public FrameSource {
 
 std::unique_ptr<FrameSource> make_sequential_source(const RgbdDataset& dataset,
                                                     const RgbdImageExpectations& expect,
-                                                    FrameRange range, std::size_t prefetch) {
-  return std::make_unique<SequentialFrameSource>(dataset, expect, range, prefetch);
+                                                    FrameRange range, std::size_t prefetch,
+                                                    BadFramePolicy bad_frames) {
+  return std::make_unique<SequentialFrameSource>(dataset, expect, range, prefetch, bad_frames);
 }
 
 std::unique_ptr<FrameSource> make_playback_source(const RgbdDataset& dataset,
                                                   const RgbdImageExpectations& expect,
-                                                  FrameRange range, double rate) {
+                                                  FrameRange range, double rate,
+                                                  BadFramePolicy bad_frames) {
   if (!(rate > 0.0)) {
     throw Error("--playback-rate must be positive, got " + std::to_string(rate));
   }
-  return std::make_unique<PlaybackFrameSource>(dataset, expect, range, rate);
+  return std::make_unique<PlaybackFrameSource>(dataset, expect, range, rate, bad_frames);
 }
 
 }  // namespace stillslam

@@ -4,6 +4,7 @@
 //    dataset's background prefetch);
 //  - PlaybackFrameSource: frames released at R x their recorded timestamps; a frame the tracker
 //    was not ready for is replaced by the next one and counted as dropped, as with a live camera.
+// Both hand out a frame whose images cannot be used as its BadFrame under BadFramePolicy::skip.
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -24,7 +25,7 @@ class FrameSource {
   virtual ~FrameSource() = default;
 
   // The next frame, or nullopt at the end. Rethrows a loading error at the frame that failed.
-  virtual std::optional<RgbdFrame> next() = 0;
+  virtual std::optional<LoadedFrame> next() = 0;
   [[nodiscard]] virtual std::size_t dropped() const = 0;
 };
 
@@ -35,10 +36,12 @@ struct FrameRange {
 
 std::unique_ptr<FrameSource> make_sequential_source(const RgbdDataset& dataset,
                                                     const RgbdImageExpectations& expect,
-                                                    FrameRange range, std::size_t prefetch);
+                                                    FrameRange range, std::size_t prefetch,
+                                                    BadFramePolicy bad_frames);
 
 std::unique_ptr<FrameSource> make_playback_source(const RgbdDataset& dataset,
                                                   const RgbdImageExpectations& expect,
-                                                  FrameRange range, double rate);
+                                                  FrameRange range, double rate,
+                                                  BadFramePolicy bad_frames);
 
 }  // namespace stillslam

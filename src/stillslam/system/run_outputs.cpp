@@ -24,7 +24,39 @@ RpeResult relative_pose_error(const Trajectory& ground_truth, const Trajectory& 
   }
 }
 
+bool is_stale_temporary(const std::filesystem::path& file) {
+  const std::string name = file.filename().string();
+  for (const char* output : {RunFiles::trajectory, RunFiles::keyframes, RunFiles::stats,
+                             RunFiles::metrics, RunFiles::ground_truth}) {
+    if (name.starts_with("." + std::string(output) + ".tmp")) {
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
+
+void prepare_output_folder(const std::filesystem::path& out_dir) {
+  std::error_code error;
+  std::filesystem::create_directories(out_dir, error);
+  if (error || !std::filesystem::is_directory(out_dir)) {
+    throw Error(out_dir, "cannot create the output folder: " +
+                             (error ? error.message() : std::string("a file of that name exists")));
+  }
+  const auto probe = out_dir / ".stillslam-write-check";
+  try {
+    write_file_atomically(probe, "stillslam checks that it can write here\n");
+  } catch (const Error& failure) {
+    throw Error(out_dir, std::string("output folder is not writable (") + failure.what() + ")");
+  }
+  std::filesystem::remove(probe, error);
+  for (const auto& entry : std::filesystem::directory_iterator(out_dir, error)) {
+    if (entry.is_regular_file() && is_stale_temporary(entry.path())) {
+      std::filesystem::remove(entry.path(), error);
+    }
+  }
+}
 
 std::optional<nlohmann::json> write_run_outputs(const std::filesystem::path& out_dir,
                                                 const RunOutput& output,
@@ -45,6 +77,7 @@ std::optional<nlohmann::json> write_run_outputs(const std::filesystem::path& out
   stats["summary"] = output.statistics.summary_json();
   stats["summary"]["tracker"] = output.tracker_counters;
   stats["frames"] = output.statistics.frames_json();
+  stats["skipped"] = output.statistics.skipped_json();
   write_file_atomically(out_dir / RunFiles::stats, stats.dump(1));
 
   if (!ground_truth || output.trajectory.size() < 2) {
@@ -78,9 +111,11 @@ std::string summary_line(const RunOutput& output, const std::optional<nlohmann::
                     rpe["delta"].get<double>(), rpe["unit"].get<std::string>());
   }
   line += fmt::format(
-      "{} frames: {} tracked, {} lost, {} dropped | tracking median {:.1f} ms | {:.1f} fps",
+      "{} frames: {} tracked, {} lost, {} dropped, {} skipped | tracking median {:.1f} ms | "
+      "{:.1f} fps",
       statistics.frames().size(), statistics.count(TrackingState::ok),
-      statistics.count(TrackingState::lost), statistics.dropped_frames(), median_track_ms, fps);
+      statistics.count(TrackingState::lost), statistics.dropped_frames(),
+      statistics.skipped().size(), median_track_ms, fps);
   return line;
 }
 

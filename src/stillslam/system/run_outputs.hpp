@@ -29,6 +29,11 @@ struct RunFiles {
   static constexpr const char* ground_truth = "groundtruth.txt";
 };
 
+// Creates the output folder and proves it writable (a file written atomically and removed), so
+// an unwritable folder is an Error naming it before any frame is tracked. Removes temporaries a
+// killed earlier run left behind (".NAME.tmp*" beside this run's files).
+void prepare_output_folder(const std::filesystem::path& out_dir);
+
 // Writes the run's files; returns metrics.json's content when ground truth was available.
 std::optional<nlohmann::json> write_run_outputs(const std::filesystem::path& out_dir,
                                                 const RunOutput& output,

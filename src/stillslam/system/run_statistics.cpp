@@ -105,6 +105,17 @@ nlohmann::json RunStatistics::frames_json() const {
   return frames;
 }
 
+nlohmann::json RunStatistics::skipped_json() const {
+  auto skipped = nlohmann::json::array();
+  for (const auto& frame : skipped_) {
+    skipped.push_back({{"index", frame.index},
+                       {"timestamp", frame.timestamp},
+                       {"file", frame.file.string()},
+                       {"problem", frame.problem}});
+  }
+  return skipped;
+}
+
 nlohmann::json RunStatistics::dynamics_json() const {
   KeypointConfusion total;
   bool scored = false;
@@ -145,6 +156,8 @@ nlohmann::json RunStatistics::summary_json() const {
           {"lost", count(TrackingState::lost)},
           {"not_initialised", count(TrackingState::not_initialised)},
           {"dropped", dropped_frames_},
+          {"skipped", skipped_.size()},
+          {"interrupted", interrupted_},
           {"wall_s", wall_seconds_},
           {"fps", fps},
           {"stage_ms", stages},

@@ -9,6 +9,7 @@
 
 #include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/io/ground_truth_masks.hpp"
+#include "stillslam/io/rgbd_dataset.hpp"
 
 namespace stillslam {
 
@@ -41,24 +42,34 @@ TimingSummary summarise(std::vector<double> values);
 class RunStatistics {
  public:
   void add(FrameRecord record) { frames_.push_back(std::move(record)); }
+  // A frame the tracker never saw: its images could not be used.
+  void add_skipped(BadFrame frame) { skipped_.push_back(std::move(frame)); }
   void set_dropped_frames(std::size_t dropped) { dropped_frames_ = dropped; }
   void set_wall_seconds(double seconds) { wall_seconds_ = seconds; }
+  // The run was stopped (a signal) before its last frame.
+  void set_interrupted(bool interrupted) { interrupted_ = interrupted; }
 
   [[nodiscard]] const std::vector<FrameRecord>& frames() const { return frames_; }
+  [[nodiscard]] const std::vector<BadFrame>& skipped() const { return skipped_; }
   [[nodiscard]] std::size_t dropped_frames() const { return dropped_frames_; }
   [[nodiscard]] double wall_seconds() const { return wall_seconds_; }
+  [[nodiscard]] bool interrupted() const { return interrupted_; }
   [[nodiscard]] std::size_t count(TrackingState state) const;
   [[nodiscard]] std::map<std::string, TimingSummary> stage_summaries() const;
 
   [[nodiscard]] nlohmann::json frames_json() const;
+  // The skipped frames: index, timestamp, the bad file and what is wrong with it.
+  [[nodiscard]] nlohmann::json skipped_json() const;
   [[nodiscard]] nlohmann::json summary_json() const;
   // Totals of dynamic-feature rejection (null when the tracker does none).
   [[nodiscard]] nlohmann::json dynamics_json() const;
 
  private:
   std::vector<FrameRecord> frames_;
+  std::vector<BadFrame> skipped_;
   std::size_t dropped_frames_ = 0;
   double wall_seconds_ = 0.0;
+  bool interrupted_ = false;
 };
 
 }  // namespace stillslam

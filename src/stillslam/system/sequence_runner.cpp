@@ -3,10 +3,12 @@
 #include <algorithm>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "stillslam/report/keypoint_overlay.hpp"
 #include "stillslam/system/frame_source.hpp"
 #include "stillslam/util/atomic_file.hpp"
+#include "stillslam/util/error.hpp"
 #include "stillslam/util/stopwatch.hpp"
 
 namespace stillslam {
@@ -17,27 +19,40 @@ RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& 
   const std::size_t end =
       options.max_frames ? std::min(*options.max_frames, dataset.size()) : dataset.size();
   const FrameRange range{0, end};
-  const auto source = options.playback_rate
-                          ? make_playback_source(dataset, expect, range, *options.playback_rate)
-                          : make_sequential_source(dataset, expect, range, options.prefetch_frames);
+  const auto source =
+      options.playback_rate
+          ? make_playback_source(dataset, expect, range, *options.playback_rate, options.bad_frames)
+          : make_sequential_source(dataset, expect, range, options.prefetch_frames,
+                                   options.bad_frames);
 
   RunOutput output;
   const Stopwatch wall;
   std::size_t handled = 0;
-  while (true) {
+  while (!options.stop.stop_requested()) {
     Stopwatch stage;
-    std::optional<RgbdFrame> frame = source->next();
-    if (!frame) {
+    std::optional<LoadedFrame> loaded = source->next();
+    if (!loaded) {
       break;
     }
+    if (auto* bad = std::get_if<BadFrame>(&*loaded)) {
+      spdlog::warn("frame {} (t = {:.6f} s) skipped: {}: {}", bad->index, bad->timestamp,
+                   bad->file.string(), bad->problem);
+      output.statistics.add_skipped(std::move(*bad));
+      ++handled;
+      if (progress) {
+        progress(handled, end);
+      }
+      continue;
+    }
+    const RgbdFrame& frame = std::get<RgbdFrame>(*loaded);
     const double load_ms = stage.elapsed_ms();
     stage.restart();
-    TrackingResult result = tracker.track(*frame);
+    TrackingResult result = tracker.track(frame);
     const double track_ms = stage.elapsed_ms();
 
     FrameRecord record;
-    record.index = frame->index;
-    record.timestamp = frame->timestamp;
+    record.index = frame.index;
+    record.timestamp = frame.timestamp;
     record.state = result.state;
     record.is_keyframe = result.is_keyframe;
     record.features = result.features;
@@ -51,27 +66,35 @@ RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& 
       record.regions = result.rejection->regions;
       record.dynamic_frame = result.rejection->dynamic_frame;
       const cv::Mat mask = options.ground_truth_masks
-                               ? options.ground_truth_masks->load(frame->timestamp)
+                               ? options.ground_truth_masks->load(frame.timestamp)
                                : cv::Mat();
       if (!mask.empty()) {
         record.confusion =
             score_keypoints(mask, result.rejection->rejected, result.rejection->kept);
       }
       if (!options.rejection_pictures.empty()) {
-        write_png_atomically(options.rejection_pictures / fmt::format("{:06d}.png", frame->index),
-                             draw_keypoint_rejection(frame->colour, *result.rejection, mask));
+        write_png_atomically(options.rejection_pictures / fmt::format("{:06d}.png", frame.index),
+                             draw_keypoint_rejection(frame.colour, *result.rejection, mask));
       }
     }
     output.statistics.add(std::move(record));
     if (result.pose) {
-      output.trajectory.push_back({frame->timestamp, *result.pose});
+      output.trajectory.push_back({frame.timestamp, *result.pose});
     }
     ++handled;
     if (progress) {
       progress(handled, end);
     }
   }
+  output.statistics.set_interrupted(options.stop.stop_requested() && handled < end);
   tracker.shutdown();
+  if (output.statistics.frames().empty() && !output.statistics.skipped().empty()) {
+    const BadFrame& first = output.statistics.skipped().front();
+    throw Error(dataset.root(), fmt::format("every one of the {} frames was skipped, the first "
+                                            "for {}: {}",
+                                            output.statistics.skipped().size(), first.file.string(),
+                                            first.problem));
+  }
   if (auto refined = tracker.refined_trajectory()) {
     output.trajectory = std::move(*refined);
   }

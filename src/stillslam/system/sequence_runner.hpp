@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <stop_token>
 
 #include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/io/ground_truth_masks.hpp"
@@ -17,6 +18,11 @@ struct RunOptions {
   std::optional<std::size_t> max_frames;  // first N frames only
   std::optional<double> playback_rate;    // feed at R x recorded time, dropping frames
   std::size_t prefetch_frames = 4;        // sequential mode only
+  // A frame whose images cannot be used (missing, truncated, wrong size or type) is skipped
+  // and reported, or ends the run with its error.
+  BadFramePolicy bad_frames = BadFramePolicy::skip;
+  // Requested (SIGINT, SIGTERM): the run ends after the current frame, with what it has.
+  std::stop_token stop;
   // Scores the tracker's dynamic-keypoint rejection per frame when given.
   std::optional<GroundTruthMasks> ground_truth_masks;
   // When set, a PNG per frame of the kept and rejected keypoints goes here.
@@ -33,6 +39,7 @@ struct RunOutput {
 // Called after each frame with (frames handled, frames in the run).
 using ProgressCallback = std::function<void(std::size_t, std::size_t)>;
 
+// Throws Error when every frame of the run was skipped (nothing to track).
 RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
                        RgbdTracker& tracker, const RunOptions& options,
                        const ProgressCallback& progress = {});

@@ -179,6 +179,7 @@ class SlamSystem::Impl {
         {"keyframes_created", static_cast<double>(map_.all_keyframes().size())},
         {"landmarks", static_cast<double>(map_.points().size())},
         {"loops_closed", static_cast<double>(loop_closer_.loops_closed())},
+        {"relocalisations", static_cast<double>(tracker_->relocalisations())},
         {"global_adjustments", static_cast<double>(loop_closer_.global_adjustments_applied())}};
     if (final_ba_) {
       totals["final_ba_ms"] = final_ba_ms_;

@@ -154,6 +154,7 @@ bool Tracker::relocalise(Frame& frame, TrackingOutcome& outcome) {
     return false;
   }
   outcome.relocalised = true;
+  ++relocalisations_;
   last_relocalisation_frame_ = frame.id();
   reference_keyframe_ = result.keyframe;
   return true;
@@ -196,6 +197,10 @@ void Tracker::maybe_insert_keyframe(Frame& frame, TrackingOutcome& outcome) {
 TrackingOutcome Tracker::track(Frame frame) {
   TrackingOutcome outcome;
   bool ok = false;
+  if (state_ == TrackingState::ok && last_frame_ &&
+      frame.timestamp() - last_frame_->timestamp() > settings_.max_frame_gap_s) {
+    state_ = TrackingState::lost;  // frames are missing: relocalise (see max_frame_gap_s)
+  }
   const bool previous_tracked = state_ == TrackingState::ok;
   if (state_ == TrackingState::not_initialised) {
     ok = initialise(frame, outcome);

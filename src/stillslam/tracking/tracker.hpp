@@ -57,6 +57,7 @@ class Tracker {
   TrackingOutcome track(Frame frame);
 
   [[nodiscard]] TrackingState state() const { return state_; }
+  [[nodiscard]] int relocalisations() const { return relocalisations_; }
   [[nodiscard]] const std::vector<FramePoseRecord>& frame_records() const { return records_; }
 
  private:
@@ -87,6 +88,7 @@ class Tracker {
   KeyFrame* last_keyframe_ = nullptr;
   std::uint64_t last_keyframe_frame_ = 0;
   std::uint64_t last_relocalisation_frame_ = 0;
+  int relocalisations_ = 0;
   // Depth points of the last frame that never became landmarks (ORB-SLAM2's "visual odometry"
   // points): owned here, valid for one frame.
   std::vector<std::unique_ptr<MapPoint>> temporary_points_;

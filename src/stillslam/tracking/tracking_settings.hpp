@@ -30,6 +30,10 @@ struct TrackingSettings {
   int max_local_keyframes = 80;
   int close_points_per_keyframe = 100;   // nearest depth points turned into landmarks per keyframe
   int relocalisation_recent_frames = 0;  // frames after relocalisation needing 50 inliers (= fps)
+  // Consecutive frames further apart than this (s) mean missing frames: the motion in between is
+  // unknown, so the next frame is relocalised rather than tracked from the last pose (ORB-SLAM3
+  // also treats a timestamp jump of over 1 s as a break).
+  double max_frame_gap_s = 1.0;
 };
 
 }  // namespace stillslam

@@ -1,1 +1,1 @@
-target_sources(stillslam PRIVATE atomic_file.cpp)
+target_sources(stillslam PRIVATE atomic_file.cpp termination_signals.cpp)
