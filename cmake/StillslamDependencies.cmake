@@ -1,7 +1,7 @@
 # Every dependency is a Debian 12 package (scripts/install_dependencies.sh installs them).
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d rgbd dnn line_descriptor video)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d rgbd dnn line_descriptor ximgproc video)
 find_package(Ceres 2.1 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)

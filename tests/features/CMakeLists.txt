@@ -2,6 +2,8 @@ stillslam_add_test(features_tests unit
   adaptive_low_contrast_test.cpp
   adaptive_threshold_test.cpp
   feature_subset_test.cpp
+  line_extractor_test.cpp
+  line_matcher_test.cpp
   orb_extractor_test.cpp
   orb_matcher_test.cpp
   quadtree_distribution_test.cpp

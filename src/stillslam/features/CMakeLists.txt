@@ -2,6 +2,8 @@ target_sources(stillslam PRIVATE
   adaptive_threshold.cpp
   feature_grid.cpp
   feature_subset.cpp
+  line_extractor.cpp
+  line_matcher.cpp
   orb_descriptor.cpp
   orb_extractor.cpp
   orb_matcher.cpp

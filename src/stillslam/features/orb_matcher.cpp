@@ -13,31 +13,6 @@ namespace {
 
 constexpr int kNoMatch = -1;
 
-struct BestTwo {
-  int best_distance = std::numeric_limits<int>::max();
-  int second_distance = std::numeric_limits<int>::max();
-  int best_index = kNoMatch;
-  int best_level = -1;
-  int second_level = -1;
-
-  void offer(int distance, int index, int level = 0) {
-    if (distance < best_distance) {
-      second_distance = best_distance;
-      second_level = best_level;
-      best_distance = distance;
-      best_index = index;
-      best_level = level;
-    } else if (distance < second_distance) {
-      second_distance = distance;
-      second_level = level;
-    }
-  }
-  [[nodiscard]] bool passes_ratio(float ratio) const {
-    return second_distance == std::numeric_limits<int>::max() ||
-           static_cast<float>(best_distance) < ratio * static_cast<float>(second_distance);
-  }
-};
-
 void require_descriptors(const cv::Mat& descriptors) {
   CV_Assert(descriptors.empty() ||
             (descriptors.type() == CV_8UC1 && descriptors.cols == kOrbDescriptorBytes));

@@ -3,6 +3,7 @@
 // a rotation-consistency check, and radius search around predicted pixels through the grid.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,33 @@ struct OrbMatcherSettings {
   int orientation_kept_bins = 3;
   // A secondary bin is kept only with at least this fraction of the dominant bin's count.
   float orientation_min_bin_fraction = 0.1F;
+};
+
+// The nearest and second-nearest candidate of one query by descriptor distance, with the
+// pyramid level (octave) of each: what the ratio tests of every matcher here look at.
+struct BestTwo {
+  int best_distance = std::numeric_limits<int>::max();
+  int second_distance = std::numeric_limits<int>::max();
+  int best_index = -1;  // none yet
+  int best_level = -1;
+  int second_level = -1;
+
+  void offer(int distance, int index, int level = 0) {
+    if (distance < best_distance) {
+      second_distance = best_distance;
+      second_level = best_level;
+      best_distance = distance;
+      best_index = index;
+      best_level = level;
+    } else if (distance < second_distance) {
+      second_distance = distance;
+      second_level = level;
+    }
+  }
+  [[nodiscard]] bool passes_ratio(float ratio) const {
+    return second_distance == std::numeric_limits<int>::max() ||
+           static_cast<float>(best_distance) < ratio * static_cast<float>(second_distance);
+  }
 };
 
 // Hamming distance of two 256-bit ORB descriptors (32 bytes each), four 64-bit popcounts.
