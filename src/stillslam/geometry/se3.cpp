@@ -77,4 +77,13 @@ Sim3 Sim3::operator*(const Sim3& other) const {
                                              rigid_.translation()));
 }
 
+Matrix6d se3_adjoint(const SE3& transform) {
+  const Eigen::Matrix3d rotation = transform.rotation_matrix();
+  Matrix6d adjoint = Matrix6d::Zero();
+  adjoint.topLeftCorner<3, 3>() = rotation;
+  adjoint.topRightCorner<3, 3>() = hat(transform.translation()) * rotation;
+  adjoint.bottomRightCorner<3, 3>() = rotation;
+  return adjoint;
+}
+
 }  // namespace stillslam

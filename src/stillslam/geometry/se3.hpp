@@ -46,6 +46,10 @@ class SE3 {
   Eigen::Vector3d translation_;
 };
 
+// Ad(T) with exp(Ad(T) xi) = T exp(xi) T^-1: [[R, [t]x R], [0, R]]. The same matrix moves
+// Plücker lines [n; v] between frames (YPL-SLAM eq 6, geometry/plucker_line.hpp).
+[[nodiscard]] Matrix6d se3_adjoint(const SE3& transform);
+
 // A similarity transform p' = s R p + t (monocular alignment, loop closing in Sim(3)).
 class Sim3 {
  public:

@@ -4,15 +4,6 @@
 
 namespace stillslam {
 
-Matrix6d se3_adjoint(const SE3& transform) {
-  const Eigen::Matrix3d rotation = transform.rotation_matrix();
-  Matrix6d adjoint = Matrix6d::Zero();
-  adjoint.topLeftCorner<3, 3>() = rotation;
-  adjoint.topRightCorner<3, 3>() = hat(transform.translation()) * rotation;
-  adjoint.bottomRightCorner<3, 3>() = rotation;
-  return adjoint;
-}
-
 Eigen::Matrix3d se3_left_jacobian_q(const Vector6d& xi) {
   const Eigen::Vector3d rho = xi.head<3>();
   const Eigen::Vector3d phi = xi.tail<3>();

@@ -6,9 +6,6 @@
 
 namespace stillslam {
 
-// Ad(T) with exp(Ad(T) xi) = T exp(xi) T^-1: [[R, [t]x R], [0, R]].
-[[nodiscard]] Matrix6d se3_adjoint(const SE3& transform);
-
 // Q(rho, phi) of Barfoot's eq 7.86 (the off-diagonal block of the left Jacobian).
 [[nodiscard]] Eigen::Matrix3d se3_left_jacobian_q(const Vector6d& xi);
 
