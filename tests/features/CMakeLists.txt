@@ -4,6 +4,7 @@ stillslam_add_test(features_tests unit
   feature_subset_test.cpp
   line_extractor_test.cpp
   line_matcher_test.cpp
+  line_matching_real_frames_test.cpp
   orb_extractor_test.cpp
   orb_matcher_test.cpp
   quadtree_distribution_test.cpp
