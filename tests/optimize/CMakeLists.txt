@@ -2,4 +2,5 @@ stillslam_add_test(optimize_tests unit
   jacobian_test.cpp
   pose_optimizer_test.cpp
   bundle_adjuster_test.cpp
-  pose_graph_optimizer_test.cpp)
+  pose_graph_optimizer_test.cpp
+  point_line_pose_solver_test.cpp)
