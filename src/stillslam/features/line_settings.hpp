@@ -75,9 +75,10 @@ struct LineMatcherSettings {
 
 // Weights of the point and line terms in the cost (eqs 9, 11, 12).
 struct PointLineWeightSettings {
-  double mu = 1.0;              // mu of eq 11: s_r = mu S_d / S_0
-  double ratio_limit = 0.5;     // r of eq 12: above it lambda_p = 1.25 mean(r_r)
-  double huber_delta_px = 2.0;  // delta of eq 10 on the line error, pixels (per endpoint)
+  double mu = 1.0;           // mu of eq 11: s_r = mu S_d / S_0
+  double ratio_limit = 0.5;  // r of eq 12: above it lambda_p = 1.25 mean(r_r)
+  // delta of eq 10 on a line's error, pixels: the norm of its two endpoint distances.
+  double huber_delta_px = 2.0;
 };
 
 // Lines.* settings (a later slice reads them from the settings file).
