@@ -141,6 +141,35 @@ TEST(LineExtractor, LongestUnmaskedPartOfASegment) {
   EXPECT_FALSE(longest_unmasked_part(segment, mask).has_value());
 }
 
+TEST(LineExtractor, UndistortedSegmentsMapBackToTheDetectedEndpoints) {
+  // TUM fr1's strong radial distortion: segments are the endpoints undistorted (by OpenCV);
+  // distorting them again with the camera's own model gives back what was detected.
+  const PinholeCamera camera(517.306408, 516.469215, 318.643040, 255.313989, 640, 480,
+                             {0.262383, -0.953104, -0.005358, 0.002628, 1.163314});
+  LineExtractorSettings settings;
+  settings.detector = LineDetectorKind::fld;
+  const LineFeatures features = LineExtractor(settings, camera).extract(rectangles_image());
+  ASSERT_GE(features.size(), 16U);
+  double largest_shift = 0.0;
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    const auto& keyline = features.keylines[i];
+    const auto redistort = [&camera](const Eigen::Vector2d& pixel) {
+      const Eigen::Vector2d normalised((pixel.x() - camera.cx()) / camera.fx(),
+                                       (pixel.y() - camera.cy()) / camera.fy());
+      const Eigen::Vector2d distorted = camera.distortion().distort(normalised);
+      return Eigen::Vector2d(camera.fx() * distorted.x() + camera.cx(),
+                             camera.fy() * distorted.y() + camera.cy());
+    };
+    const Eigen::Vector2d detected_start(keyline.startPointX, keyline.startPointY);
+    const Eigen::Vector2d detected_end(keyline.endPointX, keyline.endPointY);
+    EXPECT_LT((redistort(features.segments[i].start) - detected_start).norm(), 0.05);
+    EXPECT_LT((redistort(features.segments[i].end) - detected_end).norm(), 0.05);
+    largest_shift = std::max(largest_shift, (features.segments[i].start - detected_start).norm());
+  }
+  // Near the corners the lens moves pixels by several pixels: the undistortion did something.
+  EXPECT_GT(largest_shift, 2.0);
+}
+
 TEST(LineExtractor, RejectsInvalidSettingsAndImages) {
   LineExtractorSettings settings;
   settings.lsd_octaves = 3;
