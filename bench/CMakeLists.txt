@@ -14,6 +14,7 @@ stillslam_add_benchmark(feature_bench feature_bench.cpp)
 stillslam_add_benchmark(optimize_bench optimize_bench.cpp)
 target_include_directories(optimize_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 stillslam_add_benchmark(detector_bench detector_bench.cpp)
+stillslam_add_benchmark(dynamics_bench dynamics_bench.cpp)
 
 # The whole-system sequence benchmark (a plain program, not Google Benchmark: one run per
 # sequence is the measurement).
