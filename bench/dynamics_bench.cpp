@@ -265,7 +265,8 @@ void BM_WholeStage(benchmark::State& state) {
   if (f.ready) {
     rejection = std::make_unique<DynamicRejection>(
         f.rejection(), f.settings.camera.camera,
-        std::make_unique<InlineDetection>(std::make_unique<ReplayedDetector>(&f.boxes_by_pixels)));
+        std::make_unique<InlineDetection>(std::make_unique<ReplayedDetector>(&f.boxes_by_pixels),
+                                          f.settings.masks));
   }
   std::size_t kept = 0;
   over_frames(state, [&](const BenchFrame& frame) {

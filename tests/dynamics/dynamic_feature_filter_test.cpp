@@ -4,18 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "features_at.hpp"
+
 namespace stillslam {
 namespace {
 
-OrbFeatures features_at(const std::vector<cv::Point2f>& pixels) {
-  OrbFeatures features;
-  for (const cv::Point2f& p : pixels) {
-    features.keypoints.emplace_back(p, 31.0F, 0.0F, 1.0F, 0);
-    features.undistorted.push_back(p);
-  }
-  features.descriptors = cv::Mat::zeros(static_cast<int>(pixels.size()), 32, CV_8U);
-  return features;
-}
+using test::features_at;
 
 SemanticRegion region(const std::string& name, cv::Rect2f box, MotionCategory category,
                       double mobility, bool left_half_mask) {

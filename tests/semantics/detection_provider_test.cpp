@@ -1,5 +1,6 @@
-// Detections for tracking: inline, and on a detection thread that never makes tracking wait
-// longer than its budget and carries older results forward.
+// Detections for tracking, with their instance masks: inline, and on a detection thread that
+// never makes tracking wait longer than its budget and hands back older results (the newest and
+// the one before it) for the caller to carry forward.
 #include "stillslam/semantics/detection_provider.hpp"
 
 #include <chrono>
@@ -34,53 +35,70 @@ class ScriptedDetector final : public ObjectDetector {
   std::vector<std::string> names_{"person"};
 };
 
-TEST(InlineDetection, DetectsEveryFrameItself) {
-  InlineDetection provider(std::make_unique<ScriptedDetector>(0));
-  const cv::Mat image(48, 64, CV_8UC3, cv::Scalar(0));
-  const FrameDetections first = provider.detections_for(image, 1.0);
-  const FrameDetections second = provider.detections_for(image, 2.0);
-  EXPECT_TRUE(second.own_frame);
-  EXPECT_EQ(second.source_timestamp, 2.0);
-  ASSERT_EQ(second.detections.size(), 1U);
-  EXPECT_FLOAT_EQ(second.detections[0].box.x - first.detections[0].box.x, 10.0f);
+DetectionFrame frame_at(double timestamp, const cv::Mat& depth = {}) {
+  return {cv::Mat(480, 640, CV_8UC3, cv::Scalar(0)), depth, timestamp};
 }
 
-TEST(CarryForward, MovesABoxByItsImageVelocity) {
-  Detection earlier;
-  earlier.class_id = 0;
-  earlier.box = cv::Rect2f(100, 100, 50, 100);
-  Detection later = earlier;
-  later.box.x = 110;  // +10 px in 0.1 s
-  const auto moved = carry_forward({later}, 1.1, {earlier}, 1.0, 1.15, {640, 480});
-  ASSERT_EQ(moved.size(), 1U);
-  // Centre moved +5 px; widened by max(5, 2.5) px left and right, 5 px (5 %) up and down.
-  EXPECT_NEAR(moved[0].box.x, 115.0f - 5.0f, 1e-3);
-  EXPECT_NEAR(moved[0].box.width, 50.0f + 10.0f, 1e-3);
-  EXPECT_NEAR(moved[0].box.y, 100.0f - 5.0f, 1e-3);
-  EXPECT_NEAR(moved[0].box.height, 100.0f + 10.0f, 1e-3);
+TEST(InlineDetection, DetectsEveryFrameItself) {
+  InlineDetection provider(std::make_unique<ScriptedDetector>(0), {});
+  const FrameDetections first = provider.detections_for(frame_at(1.0));
+  const FrameDetections second = provider.detections_for(frame_at(2.0));
+  EXPECT_TRUE(second.own_frame);
+  EXPECT_EQ(second.newest.timestamp, 2.0);
+  ASSERT_EQ(second.newest.detections.size(), 1U);
+  EXPECT_FLOAT_EQ(second.newest.detections[0].box.x - first.newest.detections[0].box.x, 10.0f);
+}
+
+// A person 1.5 m away in front of a wall at 4 m, inside the scripted detector's first box.
+cv::Mat person_depth() {
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(4.0F));
+  depth(cv::Rect(110, 110, 30, 100)).setTo(1.5F);
+  return depth;
+}
+
+TEST(InlineDetection, CutsTheMasksFromTheFramesOwnDepth) {
+  InlineDetection provider(std::make_unique<ScriptedDetector>(0), {});
+  const cv::Mat depth = person_depth();
+  const FrameDetections found = provider.detections_for(frame_at(1.0, depth));
+  ASSERT_EQ(found.newest.detections.size(), 1U);
+  // The same masks as attach_instance_masks on that depth: what the dynamics stage used to cut.
+  std::vector<Detection> expected = ScriptedDetector(0).detect({});
+  attach_instance_masks(expected, depth, {640, 480}, {});
+  const Detection& got = found.newest.detections[0];
+  ASSERT_TRUE(got.has_mask());
+  EXPECT_EQ(got.mask_roi, expected[0].mask_roi);
+  EXPECT_EQ(cv::countNonZero(got.mask != expected[0].mask), 0);
+  EXPECT_GT(cv::countNonZero(got.mask), 9 * 30 * 100 / 10);  // the person, not the wall
+  EXPECT_LE(cv::countNonZero(got.mask), 30 * 100);
+  EXPECT_EQ(found.newest.depth.data, depth.data);  // shared, for carrying it later
 }
 
 TEST(ThreadedDetection, UsesItsOwnFrameWhenTheNetworkIsFastEnough) {
-  ThreadedDetection provider(std::make_unique<ScriptedDetector>(2), 500.0);
-  const cv::Mat image(48, 64, CV_8UC3, cv::Scalar(0));
+  ThreadedDetection provider(std::make_unique<ScriptedDetector>(2), {}, 500.0);
   for (int i = 0; i < 5; ++i) {
-    const FrameDetections result = provider.detections_for(image, i * 0.1);
+    const DetectionFrame frame = frame_at(i * 0.1);
+    if (i % 2 == 0) {
+      provider.submit(frame);  // early, as tracking does before extracting features
+    }
+    const FrameDetections result = provider.detections_for(frame);
     EXPECT_TRUE(result.own_frame) << i;
-    EXPECT_EQ(result.source_timestamp, i * 0.1);
+    EXPECT_EQ(result.newest.timestamp, i * 0.1);
   }
 }
 
 TEST(ThreadedDetection, NeverWaitsLongerThanItsBudgetForASlowNetwork) {
-  ThreadedDetection provider(std::make_unique<ScriptedDetector>(60), 5.0);
-  const cv::Mat image(48, 64, CV_8UC3, cv::Scalar(0));
-  (void)provider.detections_for(image, 0.0);  // the first frame waits for its first result
+  ThreadedDetection provider(std::make_unique<ScriptedDetector>(60), {}, 5.0);
+  (void)provider.detections_for(frame_at(0.0));  // the first frame waits for its first result
   std::this_thread::sleep_for(std::chrono::milliseconds(150));
   for (int i = 1; i < 6; ++i) {
     // Tracking did not wait for the network (60 ms per frame): it got an earlier frame's
-    // result, carried forward.
-    const FrameDetections result = provider.detections_for(image, i * 0.033);
+    // result, and the one before it when there was one, to carry forward.
+    const FrameDetections result = provider.detections_for(frame_at(i * 0.033));
     EXPECT_FALSE(result.own_frame) << i;
-    EXPECT_LT(result.source_timestamp, i * 0.033);
+    EXPECT_LT(result.newest.timestamp, i * 0.033);
+    if (result.has_previous) {
+      EXPECT_LT(result.previous.timestamp, result.newest.timestamp);
+    }
   }
 }
 

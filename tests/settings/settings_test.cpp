@@ -199,6 +199,15 @@ TEST(SettingsOverrides, StereoBaselineBecomesBfWithTheCurrentFocalLength) {
   EXPECT_EQ(describe(s).at("Stereo.b"), "0.1");
 }
 
+TEST(SettingsOverrides, CarriedMaskMaxAgeIsADynamicsKeyInMilliseconds) {
+  Settings s = load_settings(settings_fixture("orbslam2_tum1.yaml")).settings;
+  EXPECT_DOUBLE_EQ(s.dynamics.carried_max_age_ms, DynamicsSettings{}.carried_max_age_ms);
+  apply_overrides(s, {"Dynamics.carriedMaskMaxAgeMs=120"});
+  EXPECT_DOUBLE_EQ(s.dynamics.carried_max_age_ms, 120.0);
+  EXPECT_EQ(describe(s).at("Dynamics.carriedMaskMaxAgeMs"), "120");
+  EXPECT_THROW(apply_overrides(s, {"Dynamics.carriedMaskMaxAgeMs=-1"}), Error);
+}
+
 TEST(SettingsOverrides, RejectBadInputNamingTheKey) {
   Settings s = load_settings(settings_fixture("orbslam2_tum1.yaml")).settings;
   const auto expect_error = [&s](const std::string& override_text, const std::string& words) {

@@ -1,4 +1,6 @@
 target_sources(stillslam PRIVATE
+  camera_motion_history.cpp
+  carried_detections.cpp
   dynamic_feature_filter.cpp
   dynamic_rejection.cpp
   dynamics_settings.cpp

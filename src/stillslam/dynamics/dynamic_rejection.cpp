@@ -14,29 +14,66 @@ DynamicRejection::DynamicRejection(DynamicRejectionSettings settings, PinholeCam
                                    std::unique_ptr<DetectionProvider> detections)
     : settings_(std::move(settings)),
       detections_(std::move(detections)),
-      filter_(settings_.dynamics, std::move(camera)) {
+      filter_(settings_.dynamics, camera),
+      carrier_(camera, settings_.dynamics.carried_max_age_ms,
+               [policy = settings_.policy](const Detection& detection) {
+                 return policy.lookup(detection.class_name).category == MotionCategory::dynamic;
+               }) {
   if (detections_ == nullptr && settings_.dynamics.strategy != DynamicStrategy::none) {
     throw Error("dynamic strategy '" + std::string(to_string(settings_.dynamics.strategy)) +
                 "' needs an object detector");
   }
 }
 
+void DynamicRejection::submit(const RgbdFrame& image) {
+  if (detections_ != nullptr) {
+    detections_->submit({image.colour, image.depth, image.timestamp});
+  }
+}
+
+void DynamicRejection::record_pose(double timestamp, const std::optional<SE3>& pose_cw) {
+  poses_.record(timestamp, pose_cw);
+}
+
+std::vector<Detection> DynamicRejection::carried(const FrameDetections& found, double time,
+                                                 const std::optional<SE3>& predicted_pose_cw,
+                                                 cv::Size image_size) const {
+  CarriedCameraMotion motion;
+  if (predicted_pose_cw) {
+    if (const std::optional<SE3> source = poses_.pose_at(found.newest.timestamp)) {
+      motion.current_from_newest = *predicted_pose_cw * source->inverse();
+    }
+  }
+  if (found.has_previous) {
+    motion.newest_from_previous =
+        poses_.motion_between(found.previous.timestamp, found.newest.timestamp);
+  }
+  return carrier_.carry(found, time, motion, image_size);
+}
+
 RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures features,
-                                           const FeatureExtraction& extract) {
+                                           const FeatureExtraction& extract,
+                                           const std::optional<SE3>& predicted_pose_cw) {
   RejectionOutcome outcome;
   if (settings_.dynamics.strategy == DynamicStrategy::none) {
     outcome.kept = std::move(features);
     return outcome;
   }
   Stopwatch clock;
-  FrameDetections found = detections_->detections_for(image.colour, image.timestamp);
-  std::vector<Detection> detections = std::move(found.detections);
-  outcome.detection_ms = clock.elapsed_ms();
+  FrameDetections found = detections_->detections_for({image.colour, image.depth, image.timestamp});
+  // Masks cut on this thread (inline detection) belong to the dynamics stage's time.
+  outcome.detection_ms = clock.elapsed_ms() - found.masks_ms;
   outcome.detector_ms = found.detect_ms;
   outcome.detections_own_frame = found.own_frame;
 
   clock.restart();
-  attach_instance_masks(detections, image.depth, image.grey.size(), settings_.masks);
+  std::vector<Detection> detections;
+  if (found.own_frame) {
+    detections = std::move(found.newest.detections);
+  } else {
+    outcome.detections_expired = carrier_.expired(found.newest.timestamp, image.timestamp);
+    detections = carried(found, image.timestamp, predicted_pose_cw, image.grey.size());
+  }
   outcome.regions = make_semantic_regions(std::move(detections), settings_.policy);
   outcome.classification = filter_.classify(image.grey, features, outcome.regions);
   const std::vector<bool>& dynamic = outcome.classification.dynamic;
@@ -73,7 +110,7 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
   if (outcome.semantics.dynamic_frame) {
     outcome.semantics.dynamic_mask = std::move(moving);
   }
-  outcome.dynamics_ms = clock.elapsed_ms();
+  outcome.dynamics_ms = clock.elapsed_ms() + found.masks_ms;
   return outcome;
 }
 

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "stillslam/camera/pinhole_camera.hpp"
+#include "stillslam/dynamics/camera_motion_history.hpp"
+#include "stillslam/dynamics/carried_detections.hpp"
 #include "stillslam/dynamics/dynamic_feature_filter.hpp"
 #include "stillslam/dynamics/dynamics_settings.hpp"
 #include "stillslam/dynamics/semantic_regions.hpp"
@@ -33,9 +35,10 @@ struct RejectionOutcome {
   std::vector<SemanticRegion> regions;
   DynamicClassification classification;
   FrameSemantics semantics;
-  double detection_ms = 0.0;  // what tracking spent on detection (inline: the network)
+  double detection_ms = 0.0;  // what tracking spent waiting for detections (inline: the network)
   double detector_ms = 0.0;   // the network's time on the frame it saw (0 when carried forward)
   bool detections_own_frame = true;
+  bool detections_expired = false;  // carried detections too old to use: none were
   double dynamics_ms = 0.0;
 };
 
@@ -48,16 +51,31 @@ class DynamicRejection {
   // Extracts features from the frame's grey image; 0 in the mask = no keypoint there.
   using FeatureExtraction = std::function<OrbFeatures(const cv::Mat& mask)>;
 
+  // Hands the frame to the detector before its features are extracted, so that (in real-time
+  // mode) the network runs meanwhile. Optional: process() submits a frame that was not.
+  void submit(const RgbdFrame& image);
+
   // Frames must come in order (the epipolar test compares consecutive frames). `features` come
   // from `extract` without a mask; `extract` is called again when keypoints were rejected (see
-  // DynamicsSettings::reextract_radius_px).
+  // DynamicsSettings::reextract_radius_px). `predicted_pose_cw`: the tracker's constant-velocity
+  // prediction of this frame's pose, which carries an earlier frame's detections to this one.
   RejectionOutcome process(const RgbdFrame& image, OrbFeatures features,
-                           const FeatureExtraction& extract);
+                           const FeatureExtraction& extract,
+                           const std::optional<SE3>& predicted_pose_cw = std::nullopt);
+
+  // After tracking the frame: its pose (nullopt when lost), for carrying its detections later.
+  void record_pose(double timestamp, const std::optional<SE3>& pose_cw);
 
  private:
+  [[nodiscard]] std::vector<Detection> carried(const FrameDetections& found, double time,
+                                               const std::optional<SE3>& predicted_pose_cw,
+                                               cv::Size image_size) const;
+
   DynamicRejectionSettings settings_;
   std::unique_ptr<DetectionProvider> detections_;
   DynamicFeatureFilter filter_;
+  DetectionCarrier carrier_;
+  CameraMotionHistory poses_;
 };
 
 // The detector the settings name when the strategy needs one, else null.

@@ -80,6 +80,10 @@ struct DynamicsSettings {
   // recall against the ground-truth masks was 0.91 / 0.94 / 0.97 with 0 / 1 / 2 px, precision
   // 0.84 / 0.86 / 0.84.
   int mask_margin_px = 2;
+  // Dynamics.carriedMaskMaxAgeMs: in real-time mode, how old an earlier frame's detections may
+  // be and still be carried (warped) to a frame the detector has not reached; older ones are
+  // not used. See carried_detections.hpp.
+  double carried_max_age_ms = 200.0;
   EpipolarCheckSettings epipolar;
   RegionStateSettings region_state;
   MobilitySettings mobility;

@@ -1,11 +1,13 @@
 #pragma once
-// Where tracking gets each frame's detections. Inline: the detector runs on the frame, in step
-// (deterministic mode). Threaded: a detection thread takes each new frame as it arrives (the
-// newest replaces one still waiting) and publishes results tagged with the frame's timestamp;
-// tracking takes its own frame's result when it is ready within the wait budget, and otherwise
-// the newest one carried forward to its time (boxes moved by their image velocity), so
-// tracking never waits longer than the budget for the network, and does not wait at all when
-// the network (busy, or slower than the budget) cannot deliver its frame in time.
+// Where tracking gets each frame's detections, with their instance masks cut from the depth of
+// the frame the detector saw. Inline: the detector runs on the frame, in step (deterministic
+// mode). Threaded: a detection thread takes each new frame as it arrives (the newest replaces
+// one still waiting), runs the network and cuts the masks, and publishes the result tagged with
+// the frame's timestamp; tracking takes its own frame's result when it is ready within the wait
+// budget, and otherwise the newest one as it is, with the one before it, for the caller to carry
+// to its frame (dynamics/carried_detections.hpp). So tracking never waits longer than the budget
+// for the network, and does not wait at all when the network (busy, or slower than the budget)
+// cannot deliver its frame in time.
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -16,15 +18,44 @@
 #include <opencv2/core.hpp>
 
 #include "stillslam/semantics/detection.hpp"
+#include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/semantics/object_detector.hpp"
 
 namespace stillslam {
 
-struct FrameDetections {
+// One frame as the detector needs it. The images are shared, not copied: they must not be
+// modified afterwards.
+struct DetectionFrame {
+  cv::Mat colour;  // CV_8UC3 BGR
+  cv::Mat depth;   // CV_32F metres in the colour grid; empty without depth
+  double timestamp = 0.0;
+};
+
+// One frame's detections, boxes with their fused instance masks.
+struct DetectedFrame {
   std::vector<Detection> detections;
-  double source_timestamp = 0.0;  // the frame the detector actually saw
-  bool own_frame = true;          // false: carried forward from an earlier frame
-  double detect_ms = 0.0;         // the network's time on source frame (0 when reused)
+  double timestamp = 0.0;
+  cv::Mat depth;  // the depth the masks were cut from
+};
+
+struct FrameDetections {
+  DetectedFrame newest;    // the asked frame's own, or the newest earlier frame's
+  DetectedFrame previous;  // when not own_frame: the result before `newest`, if any
+  bool own_frame = true;   // false: `newest` comes from an earlier frame
+  bool has_previous = false;
+  double detect_ms = 0.0;  // the network's time on newest's frame (0 when not own_frame)
+  double masks_ms = 0.0;   // the masks' time on the caller's thread (inline detection only)
+};
+
+// The network, then the instance masks on the same frame's depth: what every provider runs.
+class MaskedDetector {
+ public:
+  MaskedDetector(std::unique_ptr<ObjectDetector> detector, InstanceMaskSettings masks);
+  DetectedFrame detect(const DetectionFrame& frame, double& detect_ms, double& masks_ms);
+
+ private:
+  std::unique_ptr<ObjectDetector> detector_;
+  InstanceMaskSettings masks_;
 };
 
 class DetectionProvider {
@@ -34,55 +65,54 @@ class DetectionProvider {
   DetectionProvider& operator=(const DetectionProvider&) = delete;
   virtual ~DetectionProvider() = default;
 
-  // Frames come in timestamp order; `colour` must not be modified afterwards (it is shared).
-  virtual FrameDetections detections_for(const cv::Mat& colour, double timestamp) = 0;
+  // Hands a frame to the detector ahead of detections_for(), so the network can run while the
+  // caller extracts features. Optional; frames come in timestamp order.
+  virtual void submit(const DetectionFrame& frame) = 0;
+  // The detections for `frame` (submitted first when it was not).
+  virtual FrameDetections detections_for(const DetectionFrame& frame) = 0;
 };
 
 class InlineDetection final : public DetectionProvider {
  public:
-  explicit InlineDetection(std::unique_ptr<ObjectDetector> detector);
-  FrameDetections detections_for(const cv::Mat& colour, double timestamp) override;
+  InlineDetection(std::unique_ptr<ObjectDetector> detector, InstanceMaskSettings masks);
+  void submit(const DetectionFrame&) override {}
+  FrameDetections detections_for(const DetectionFrame& frame) override;
 
  private:
-  std::unique_ptr<ObjectDetector> detector_;
+  MaskedDetector detector_;
 };
-
-// Boxes of `newest` (seen at newest_time) moved to `time` with the image velocity of the
-// same-class box in `previous` (seen at previous_time) that overlaps it most, and widened on
-// each side by that motion (at least 5 % of the box); unmatched boxes stay put. Masks move
-// with their boxes.
-[[nodiscard]] std::vector<Detection> carry_forward(const std::vector<Detection>& newest,
-                                                   double newest_time,
-                                                   const std::vector<Detection>& previous,
-                                                   double previous_time, double time,
-                                                   cv::Size image_size);
 
 class ThreadedDetection final : public DetectionProvider {
  public:
-  ThreadedDetection(std::unique_ptr<ObjectDetector> detector, double wait_budget_ms);
+  ThreadedDetection(std::unique_ptr<ObjectDetector> detector, InstanceMaskSettings masks,
+                    double wait_budget_ms);
   ~ThreadedDetection() override;
   ThreadedDetection(const ThreadedDetection&) = delete;
   ThreadedDetection& operator=(const ThreadedDetection&) = delete;
 
-  FrameDetections detections_for(const cv::Mat& colour, double timestamp) override;
+  void submit(const DetectionFrame& frame) override;
+  FrameDetections detections_for(const DetectionFrame& frame) override;
 
  private:
   struct Published {
-    std::vector<Detection> detections;
-    double timestamp = 0.0;
+    DetectedFrame frame;
     double detect_ms = 0.0;
+    double masks_ms = 0.0;
   };
   void run();
+  void submit_locked(const DetectionFrame& frame);
 
-  std::unique_ptr<ObjectDetector> detector_;
+  MaskedDetector detector_;
   double wait_budget_ms_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::optional<std::pair<cv::Mat, double>> pending_;  // the newest frame not yet detected
+  std::optional<DetectionFrame> pending_;  // the newest frame not yet detected
+  std::optional<double> submitted_;        // the last submitted frame's timestamp
+  bool submitted_to_idle_thread_ = false;  // ... and whether the thread was free to start on it
   std::optional<Published> newest_;
   std::optional<Published> previous_;
   bool busy_ = false;              // the thread is running the network
-  double recent_detect_ms_ = 0.0;  // running mean of the network's time
+  double recent_detect_ms_ = 0.0;  // running mean of the network's and the masks' time
   bool stopping_ = false;
   std::thread worker_;  // last: starts after everything it uses exists
 };

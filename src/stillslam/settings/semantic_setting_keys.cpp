@@ -152,6 +152,11 @@ std::vector<SettingKey> semantic_setting_keys() {
       "real-time mode: how long tracking waits for its frame's detections (ms), >= 0; then "
       "the newest earlier ones are carried forward",
       kNonNegativeReal, [](auto& s) -> auto& { return s.detector.wait_budget_ms; }));
+  keys.push_back(real_key(
+      "Dynamics.carriedMaskMaxAgeMs", {},
+      "real-time mode: detections carried (warped) from an earlier frame are used up to this "
+      "age (ms), >= 0; older ones are not used",
+      kNonNegativeReal, [](auto& s) -> auto& { return s.dynamics.carried_max_age_ms; }));
   keys.push_back({"Semantics.modelsDir",
                   {},
                   "folder with the model files; empty = $STILLSLAM_MODELS_DIR or the defaults",

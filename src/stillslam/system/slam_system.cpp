@@ -18,9 +18,9 @@ std::unique_ptr<DetectionProvider> make_detection_provider(std::unique_ptr<Objec
     return nullptr;
   }
   if (settings.deterministic) {
-    return std::make_unique<InlineDetection>(std::move(detector));
+    return std::make_unique<InlineDetection>(std::move(detector), settings.rejection.masks);
   }
-  return std::make_unique<ThreadedDetection>(std::move(detector),
+  return std::make_unique<ThreadedDetection>(std::move(detector), settings.rejection.masks,
                                              settings.rejection.detector.wait_budget_ms);
 }
 
@@ -79,12 +79,15 @@ class SlamSystem::Impl {
       result.stage_times.push_back({"registration", clock.elapsed_ms()});
       clock.restart();
     }
+    // The detection thread (real-time mode) starts on the frame while its features are found.
+    rejection_.submit(image);
     OrbFeatures features = frame_builder_.extract(image);
     result.stage_times.push_back({"features", clock.elapsed_ms()});
 
     RejectionOutcome rejection = rejection_.process(
         image, std::move(features),
-        [&](const cv::Mat& allowed) { return frame_builder_.extract(image, allowed); });
+        [&](const cv::Mat& allowed) { return frame_builder_.extract(image, allowed); },
+        tracker_->predicted_pose());
     Frame frame = frame_builder_.build(next_frame_id_++, image, std::move(rejection.kept));
     result.features = static_cast<int>(frame.size());
     if (settings_.rejection.dynamics.strategy != DynamicStrategy::none) {
@@ -108,6 +111,7 @@ class SlamSystem::Impl {
 
     clock.restart();
     const TrackingOutcome outcome = tracker_->track(std::move(frame));
+    rejection_.record_pose(image.timestamp, outcome.pose_cw);
     double tracking_ms = clock.elapsed_ms();
     if (inline_mapping_ != nullptr) {
       const double mapping_ms = inline_mapping_->take_elapsed_ms();

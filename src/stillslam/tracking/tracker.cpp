@@ -116,6 +116,13 @@ void Tracker::refresh_last_frame() {
   }
 }
 
+std::optional<SE3> Tracker::predicted_pose() const {
+  if (state_ != TrackingState::ok || !velocity_ || !last_frame_ || !last_frame_->pose()) {
+    return std::nullopt;
+  }
+  return *velocity_ * *last_frame_->pose();
+}
+
 bool Tracker::track_with_motion_model(Frame& frame) {
   refresh_last_frame();
   frame.set_pose(*velocity_ * *last_frame_->pose());

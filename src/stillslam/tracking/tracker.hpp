@@ -57,6 +57,9 @@ class Tracker {
   TrackingOutcome track(Frame frame);
 
   [[nodiscard]] TrackingState state() const { return state_; }
+  // The next frame's T_camera_world by the constant-velocity motion model, when it has one
+  // (tracking ok after two consecutive tracked frames).
+  [[nodiscard]] std::optional<SE3> predicted_pose() const;
   [[nodiscard]] const std::vector<FramePoseRecord>& frame_records() const { return records_; }
 
  private:

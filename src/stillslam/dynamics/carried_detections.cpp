@@ -1,0 +1,110 @@
+#include "stillslam/dynamics/carried_detections.hpp"
+
+#include <Eigen/Core>
+
+#include "stillslam/semantics/mask_warp.hpp"
+
+namespace stillslam {
+namespace {
+
+// The same object overlaps itself between nearby frames once the camera's motion is undone.
+constexpr float kSameObjectOverlap = 0.3F;
+
+cv::Point2d apply(const cv::Matx33d& homography, cv::Point2d pixel) {
+  const cv::Vec3d moved = homography * cv::Vec3d(pixel.x, pixel.y, 1.0);
+  return {moved[0] / moved[2], moved[1] / moved[2]};
+}
+
+cv::Point2d centre_of(const cv::Rect2f& box) {
+  return {box.x + box.width / 2.0, box.y + box.height / 2.0};
+}
+
+// The detection of the same object in `previous`, seen through `newest_from_previous`.
+const Detection* same_object(const Detection& detection, const std::vector<Detection>& previous,
+                             const cv::Matx33d& newest_from_previous, cv::Size image_size) {
+  const Detection* match = nullptr;
+  float best = kSameObjectOverlap;
+  for (const Detection& candidate : previous) {
+    if (candidate.class_id != detection.class_id) {
+      continue;
+    }
+    Detection box_only = candidate;
+    box_only.mask.release();
+    const float overlap = intersection_over_union(
+        warp_detection(box_only, newest_from_previous, image_size).box, detection.box);
+    if (overlap > best) {
+      best = overlap;
+      match = &candidate;
+    }
+  }
+  return match;
+}
+
+}  // namespace
+
+cv::Matx33d plane_homography(const PinholeCamera& camera, const SE3& later_from_earlier,
+                             std::optional<float> depth) {
+  const Eigen::Matrix3d k = camera.intrinsic_matrix_eigen();
+  Eigen::Matrix3d h = later_from_earlier.rotation_matrix();
+  if (depth && *depth > 0.0F) {
+    h += later_from_earlier.translation() * Eigen::RowVector3d(0.0, 0.0, 1.0 / *depth);
+  }
+  const Eigen::Matrix3d pixels = k * h * k.inverse();
+  cv::Matx33d result;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      result(r, c) = pixels(r, c);
+    }
+  }
+  return result;
+}
+
+DetectionCarrier::DetectionCarrier(PinholeCamera camera, double max_age_ms,
+                                   std::function<bool(const Detection&)> moves_by_itself)
+    : camera_(std::move(camera)),
+      max_age_ms_(max_age_ms),
+      moves_by_itself_(std::move(moves_by_itself)) {}
+
+bool DetectionCarrier::expired(double source_time, double time) const {
+  return (time - source_time) * 1000.0 > max_age_ms_;
+}
+
+std::vector<Detection> DetectionCarrier::carry(const FrameDetections& found, double time,
+                                               const CarriedCameraMotion& motion,
+                                               cv::Size image_size) const {
+  const DetectedFrame& newest = found.newest;
+  if (expired(newest.timestamp, time)) {
+    return {};
+  }
+  // Both camera motions or neither: half of them would leave the other half's share of the
+  // image motion unexplained.
+  const bool camera_known = motion.current_from_newest && motion.newest_from_previous;
+  const SE3 current_from_newest = camera_known ? *motion.current_from_newest : SE3();
+  const SE3 newest_from_previous = camera_known ? *motion.newest_from_previous : SE3();
+  const double interval = newest.timestamp - found.previous.timestamp;
+  std::vector<Detection> carried;
+  carried.reserve(newest.detections.size());
+  for (const Detection& detection : newest.detections) {
+    const std::optional<float> depth = object_depth(detection, newest.depth);
+    cv::Matx33d homography = plane_homography(camera_, current_from_newest, depth);
+    if (found.has_previous && interval > 0.0 && moves_by_itself_(detection)) {
+      const cv::Matx33d camera_part = plane_homography(camera_, newest_from_previous, depth);
+      if (const Detection* match =
+              same_object(detection, found.previous.detections, camera_part, image_size)) {
+        // The object's own image motion: where it is, less where the camera alone took it.
+        const cv::Point2d own =
+            centre_of(detection.box) - apply(camera_part, centre_of(match->box));
+        const double scale = (time - newest.timestamp) / interval;
+        const cv::Matx33d shift(1, 0, scale * own.x, 0, 1, scale * own.y, 0, 0, 1);
+        homography = shift * homography;
+      }
+    }
+    Detection moved = warp_detection(detection, homography, image_size);
+    if (!moved.box.empty()) {
+      carried.push_back(std::move(moved));
+    }
+  }
+  return carried;
+}
+
+}  // namespace stillslam

@@ -1,0 +1,59 @@
+#pragma once
+// An earlier frame's detections carried to the current frame, when the detector is behind
+// (real-time mode). Each object is taken as a plane facing the camera at its depth (the median
+// depth of its instance mask), so the camera motion since the detector's frame moves its box
+// and mask by that plane's homography; an object that moves by itself (a person) also goes on
+// moving in the image as it did between the last two detections, less what the camera's motion
+// explains of that. A detection older than the expiry age is not used at all: a stale mask
+// rejects the still scene the person has left and misses where they went.
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "stillslam/camera/pinhole_camera.hpp"
+#include "stillslam/geometry/se3.hpp"
+#include "stillslam/semantics/detection.hpp"
+#include "stillslam/semantics/detection_provider.hpp"
+
+namespace stillslam {
+
+// Homography induced by the plane z = depth of the earlier camera (normal n = (0, 0, 1)):
+// H = K (R + t n^T / depth) K^-1 for later_from_earlier = (R, t) (Hartley & Zisserman,
+// Multiple View Geometry, eq. 13.2). Without a depth, the plane at infinity: K R K^-1.
+// The lens distortion is left out: a few pixels at the image corners, under the mask margin.
+[[nodiscard]] cv::Matx33d plane_homography(const PinholeCamera& camera,
+                                           const SE3& later_from_earlier,
+                                           std::optional<float> depth);
+
+// What the camera did, from the tracker: the motion from the newest detection's frame to the
+// current one (its constant-velocity prediction), and between the two detections' frames.
+struct CarriedCameraMotion {
+  std::optional<SE3> current_from_newest;
+  std::optional<SE3> newest_from_previous;
+};
+
+class DetectionCarrier {
+ public:
+  // `moves_by_itself`: whether the detection's class moves on its own (its own image motion
+  // is extrapolated); other objects move with the camera only.
+  DetectionCarrier(PinholeCamera camera, double max_age_ms,
+                   std::function<bool(const Detection&)> moves_by_itself);
+
+  // The newest detections of `found` (not its own frame) moved to `time`; none once they are
+  // older than the expiry age. Without the camera motion, the objects' whole image motion
+  // between the last two detections is extrapolated instead.
+  [[nodiscard]] std::vector<Detection> carry(const FrameDetections& found, double time,
+                                             const CarriedCameraMotion& motion,
+                                             cv::Size image_size) const;
+
+  [[nodiscard]] bool expired(double source_time, double time) const;
+
+ private:
+  PinholeCamera camera_;
+  double max_age_ms_;
+  std::function<bool(const Detection&)> moves_by_itself_;
+};
+
+}  // namespace stillslam
