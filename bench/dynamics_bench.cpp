@@ -66,6 +66,9 @@ struct BenchFrame {
   std::vector<SemanticRegion> regions;  // boxes with their instance masks, by the class policy
   DynamicClassification classification;
   cv::Mat allowed;  // where the second extraction may find keypoints
+  // The first extraction's pyramid, smoothed levels and FAST corners, as tracking keeps them
+  // for the second (filled in setup; a second extraction only reads it).
+  mutable OrbImageCache first_extraction;
 };
 
 struct Fixture {
@@ -119,7 +122,7 @@ void prepare(Fixture& fixture) {
   for (std::size_t k = 0; k < kFrames; ++k) {
     BenchFrame& frame = fixture.frames[k];
     frame.image = dataset.load(kFirstFrame + k, expect);
-    frame.features = fixture.builder->extract(frame.image);
+    frame.features = fixture.builder->extract(frame.image, {}, &frame.first_extraction);
     frame.boxes = detector->detect(frame.image.colour);
     std::vector<Detection> masked = frame.boxes;
     attach_instance_masks(masked, frame.image.depth, frame.image.grey.size(),
@@ -258,6 +261,16 @@ void BM_Reextraction(benchmark::State& state) {
   });
 }
 
+// The second extraction as tracking runs it: on the first one's pyramid and FAST corners.
+void BM_ReextractionReusingFirst(benchmark::State& state) {
+  const Fixture& f = fixture();
+  over_frames(state, [&](const BenchFrame& frame) {
+    const OrbFeatures features =
+        f.builder->extract(frame.image, frame.allowed, &frame.first_extraction);
+    benchmark::DoNotOptimize(features.descriptors.data);
+  });
+}
+
 // The whole stage as tracking calls it, detections replayed inline (deterministic mode).
 void BM_WholeStage(benchmark::State& state) {
   const Fixture& f = fixture();
@@ -270,9 +283,10 @@ void BM_WholeStage(benchmark::State& state) {
   }
   std::size_t kept = 0;
   over_frames(state, [&](const BenchFrame& frame) {
-    RejectionOutcome outcome = rejection->process(
-        frame.image, frame.features,
-        [&](const cv::Mat& allowed) { return f.builder->extract(frame.image, allowed); });
+    RejectionOutcome outcome =
+        rejection->process(frame.image, frame.features, [&](const cv::Mat& allowed) {
+          return f.builder->extract(frame.image, allowed, &frame.first_extraction);
+        });
     kept += outcome.kept.size();
     benchmark::DoNotOptimize(outcome.kept.descriptors.data);
   });
@@ -291,6 +305,7 @@ BENCHMARK(BM_Classify)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MovingObjectsMask)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FirstExtraction)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Reextraction)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReextractionReusingFirst)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WholeStage)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -105,6 +105,37 @@ TEST(OrbExtractor, IsDeterministic) {
   EXPECT_EQ(cv::norm(a.descriptors, b.descriptors, cv::NORM_HAMMING), 0.0);
 }
 
+// A second extraction of the same image with a mask, on the first one's cached pyramid and
+// FAST corners, gives exactly what a fresh extraction with that mask gives (fixed thresholds,
+// and adaptive ones, whose threshold the mask changes).
+TEST(OrbExtractor, ASecondExtractionOnTheCacheEqualsAFreshOne) {
+  const cv::Mat image = test::textured_image();
+  cv::Mat mask(image.size(), CV_8UC1, cv::Scalar(255));
+  mask(cv::Rect(200, 100, 250, 250)).setTo(0);
+  for (const FastThresholdMode mode : {FastThresholdMode::fixed, FastThresholdMode::adaptive}) {
+    OrbExtractorSettings settings;
+    settings.threshold_mode = mode;
+    const OrbExtractor extractor(settings);
+    OrbImageCache cache;
+    (void)extractor.extract(image, {}, &cache);
+    const OrbFeatures reused = extractor.extract(image, mask, &cache);
+    const OrbFeatures fresh = extractor.extract(image, mask);
+    ASSERT_EQ(reused.size(), fresh.size()) << to_string(mode);
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      EXPECT_EQ(reused.keypoints[i].pt, fresh.keypoints[i].pt);
+      EXPECT_EQ(reused.keypoints[i].octave, fresh.keypoints[i].octave);
+      EXPECT_EQ(reused.keypoints[i].angle, fresh.keypoints[i].angle);
+      EXPECT_EQ(reused.keypoints[i].response, fresh.keypoints[i].response);
+    }
+    EXPECT_EQ(cv::norm(reused.descriptors, fresh.descriptors, cv::NORM_HAMMING), 0.0);
+    // Another image replaces the cache's contents instead of reading them.
+    const cv::Mat other = image.t();
+    const OrbFeatures other_fresh = extractor.extract(other);
+    const OrbFeatures other_cached = extractor.extract(other, {}, &cache);
+    EXPECT_EQ(cv::norm(other_cached.descriptors, other_fresh.descriptors, cv::NORM_HAMMING), 0.0);
+  }
+}
+
 TEST(OrbExtractor, DescriptorsAreRotationInvariantOnARealFrame) {
   STILLSLAM_REQUIRE_SHARED(frame, test::kKitchenFrame0);
   const cv::Mat image = test::read_grey(frame);

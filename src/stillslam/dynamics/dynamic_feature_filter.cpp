@@ -80,13 +80,16 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
     for (std::size_t i = 0; i < n; ++i) {
       reference[i] = !membership.in_movable_box[i];
     }
-    // combined asks the epipolar test about potentially dynamic regions only.
+    // combined asks the epipolar test about potentially dynamic regions only, and of those
+    // only about the points eq. 4 counts, the ones in the region's mask: the test's cost is
+    // its points (Lucas-Kanade there and back), and the rest of the box would not change a
+    // decision.
     std::vector<bool> judged = membership.in_movable_box;
     if (strategy == DynamicStrategy::combined) {
       std::fill(judged.begin(), judged.end(), false);
       for (std::size_t r = 0; r < regions.size(); ++r) {
         for (std::size_t i = 0; is_potential_class(regions[r]) && i < n; ++i) {
-          judged[i] = judged[i] || membership.in_box[r][i];
+          judged[i] = judged[i] || membership.in_mask[r][i];
         }
       }
     }

@@ -67,7 +67,8 @@ OrbExtractor::OrbExtractor(OrbExtractorSettings settings, std::optional<PinholeC
   }
 }
 
-OrbFeatures OrbExtractor::extract(const cv::Mat& grey, const cv::Mat& mask) const {
+OrbFeatures OrbExtractor::extract(const cv::Mat& grey, const cv::Mat& mask,
+                                  OrbImageCache* cache) const {
   if (grey.empty() || grey.type() != CV_8UC1) {
     throw Error("ORB extraction needs a non-empty 8-bit single-channel image");
   }
@@ -75,10 +76,20 @@ OrbFeatures OrbExtractor::extract(const cv::Mat& grey, const cv::Mat& mask) cons
     throw Error("ORB extraction mask must be CV_8UC1 and the image's size");
   }
   const FastThresholdPolicy policy(settings_, grey, mask);
-  const std::vector<cv::Mat> levels = pyramid_.build(grey);
-  std::vector<LevelFeatures> per_level(levels.size());
+  OrbImageCache local;
+  OrbImageCache& reuse = cache != nullptr ? *cache : local;
+  const auto levels_count = static_cast<std::size_t>(pyramid_.levels());
+  if (reuse.image.data != grey.data || reuse.image.size() != grey.size() ||
+      reuse.levels.size() != levels_count) {
+    reuse.image = grey;
+    reuse.levels = pyramid_.build(grey);
+    reuse.blurred.assign(levels_count, cv::Mat());
+    reuse.fast_threshold.assign(levels_count, -1);
+    reuse.fast_found.assign(levels_count, {});
+  }
+  std::vector<LevelFeatures> per_level(levels_count);
   tbb::parallel_for(0, pyramid_.levels(), [&](int level) {
-    per_level[level] = extract_level(levels[level], level, mask, policy);
+    per_level[level] = extract_level(reuse.levels[level], level, mask, policy, reuse);
   });
 
   OrbFeatures features;
@@ -110,7 +121,8 @@ OrbFeatures OrbExtractor::extract(const cv::Mat& grey, const cv::Mat& mask) cons
 
 std::vector<cv::KeyPoint> OrbExtractor::detect_level(const cv::Mat& image, int level,
                                                      const cv::Mat& mask,
-                                                     const FastThresholdPolicy& policy) const {
+                                                     const FastThresholdPolicy& policy,
+                                                     OrbImageCache& cache) const {
   const int min_x = kDetectionBorder;
   const int min_y = kDetectionBorder;
   const int max_x = image.cols - kDetectionBorder;
@@ -150,13 +162,20 @@ std::vector<cv::KeyPoint> OrbExtractor::detect_level(const cv::Mat& image, int l
   // suppresses; the test FastScoreFilterEqualsAHigherThreshold checks this on a real frame), so
   // each cell's rule "corners at its initial threshold, else at its fallback" (ORB-SLAM's) is a
   // filter on the score, without running FAST per cell and per threshold.
-  std::vector<cv::KeyPoint> candidates;
-  cv::FAST(image(cv::Rect(min_x, min_y, max_x - min_x, max_y - min_y)), candidates, lowest, true);
+  // The image's own corners at that threshold, found once per image (see OrbImageCache).
+  const auto slot = static_cast<std::size_t>(level);
+  if (cache.fast_threshold[slot] != lowest) {
+    std::vector<cv::KeyPoint>& found = cache.fast_found[slot];
+    cv::FAST(image(cv::Rect(min_x, min_y, max_x - min_x, max_y - min_y)), found, lowest, true);
+    for (cv::KeyPoint& kp : found) {
+      kp.pt.x += static_cast<float>(min_x);
+      kp.pt.y += static_cast<float>(min_y);
+    }
+    cache.fast_threshold[slot] = lowest;
+  }
   const float scale = static_cast<float>(pyramid_.scale(level));
   std::vector<std::vector<cv::KeyPoint>> per_cell(thresholds.size());
-  for (cv::KeyPoint& kp : candidates) {
-    kp.pt.x += static_cast<float>(min_x);
-    kp.pt.y += static_cast<float>(min_y);
+  for (const cv::KeyPoint& kp : cache.fast_found[slot]) {
     if (!allowed_by_mask(mask, kp.pt * scale)) {
       continue;
     }
@@ -168,7 +187,7 @@ std::vector<cv::KeyPoint> OrbExtractor::detect_level(const cv::Mat& image, int l
   }
 
   std::vector<cv::KeyPoint> corners;
-  corners.reserve(candidates.size());
+  corners.reserve(cache.fast_found[slot].size());
   for (std::size_t cell = 0; cell < per_cell.size(); ++cell) {
     const std::vector<cv::KeyPoint>& found = per_cell[cell];
     const auto initial = static_cast<float>(thresholds[cell].initial);
@@ -186,16 +205,19 @@ std::vector<cv::KeyPoint> OrbExtractor::detect_level(const cv::Mat& image, int l
 
 OrbExtractor::LevelFeatures OrbExtractor::extract_level(const cv::Mat& image, int level,
                                                         const cv::Mat& mask,
-                                                        const FastThresholdPolicy& policy) const {
+                                                        const FastThresholdPolicy& policy,
+                                                        OrbImageCache& cache) const {
   LevelFeatures result;
-  result.keypoints = detect_level(image, level, mask, policy);
+  result.keypoints = detect_level(image, level, mask, policy, cache);
   if (result.keypoints.empty()) {
     return result;
   }
   // Orientation on the raw level image; the tests on a smoothed one, since single-pixel noise
   // would flip them (the ORB paper's 5x5-box / our 7x7 Gaussian, sigma 2, as ORB-SLAM).
-  cv::Mat blurred;
-  cv::GaussianBlur(image, blurred, cv::Size(7, 7), 2.0, 2.0, cv::BORDER_REFLECT_101);
+  cv::Mat& blurred = cache.blurred[static_cast<std::size_t>(level)];
+  if (blurred.empty()) {
+    cv::GaussianBlur(image, blurred, cv::Size(7, 7), 2.0, 2.0, cv::BORDER_REFLECT_101);
+  }
   result.descriptors.create(static_cast<int>(result.keypoints.size()), kOrbDescriptorBytes, CV_8U);
   const float scale = static_cast<float>(pyramid_.scale(level));
   for (std::size_t i = 0; i < result.keypoints.size(); ++i) {

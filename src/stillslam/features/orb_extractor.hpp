@@ -37,6 +37,20 @@ struct OrbFeatures {
   }
 };
 
+// What an extraction computes from the image alone, kept for a second extraction of the same
+// image with another mask (dynamic-feature rejection extracts again around the moving objects):
+// the pyramid, its smoothed levels and each level's FAST corners with the threshold they were
+// found at. The second extraction's result is the same as without the cache.
+struct OrbImageCache {
+  // The grey image the cache was filled from, held so that no other image can take its place
+  // at the same address while the cache lives.
+  cv::Mat image;
+  std::vector<cv::Mat> levels;
+  std::vector<cv::Mat> blurred;                       // empty until a level needed it
+  std::vector<int> fast_threshold;                    // per level, -1 = no corners kept yet
+  std::vector<std::vector<cv::KeyPoint>> fast_found;  // per level, before the mask
+};
+
 class OrbExtractor {
  public:
   // Throws stillslam::Error for invalid settings (see ScalePyramid, and non-positive FAST
@@ -47,7 +61,9 @@ class OrbExtractor {
 
   // `grey`: CV_8UC1. `mask` (optional, CV_8UC1, same size): 0 where no keypoint may lie.
   // Levels are processed in parallel; the result does not depend on the scheduling.
-  [[nodiscard]] OrbFeatures extract(const cv::Mat& grey, const cv::Mat& mask = {}) const;
+  // `cache` (optional): filled on the first call for an image, reused on later ones with it.
+  [[nodiscard]] OrbFeatures extract(const cv::Mat& grey, const cv::Mat& mask = {},
+                                    OrbImageCache* cache = nullptr) const;
 
   [[nodiscard]] const OrbExtractorSettings& settings() const { return settings_; }
   [[nodiscard]] const ScalePyramid& pyramid() const { return pyramid_; }
@@ -58,10 +74,12 @@ class OrbExtractor {
     cv::Mat descriptors;
   };
   [[nodiscard]] LevelFeatures extract_level(const cv::Mat& image, int level, const cv::Mat& mask,
-                                            const FastThresholdPolicy& policy) const;
+                                            const FastThresholdPolicy& policy,
+                                            OrbImageCache& cache) const;
   [[nodiscard]] std::vector<cv::KeyPoint> detect_level(const cv::Mat& image, int level,
                                                        const cv::Mat& mask,
-                                                       const FastThresholdPolicy& policy) const;
+                                                       const FastThresholdPolicy& policy,
+                                                       OrbImageCache& cache) const;
   [[nodiscard]] ImageBounds undistorted_bounds(cv::Size image_size) const;
   [[nodiscard]] std::vector<cv::Point2f> undistort(
       const std::vector<cv::KeyPoint>& keypoints) const;

@@ -81,12 +81,13 @@ class SlamSystem::Impl {
     }
     // The detection thread (real-time mode) starts on the frame while its features are found.
     rejection_.submit(image);
-    OrbFeatures features = frame_builder_.extract(image);
+    OrbImageCache orb_cache;  // the second extraction (around moving objects) reuses the first's
+    OrbFeatures features = frame_builder_.extract(image, {}, &orb_cache);
     result.stage_times.push_back({"features", clock.elapsed_ms()});
 
     RejectionOutcome rejection = rejection_.process(
         image, std::move(features),
-        [&](const cv::Mat& allowed) { return frame_builder_.extract(image, allowed); },
+        [&](const cv::Mat& allowed) { return frame_builder_.extract(image, allowed, &orb_cache); },
         tracker_->predicted_pose());
     Frame frame = frame_builder_.build(next_frame_id_++, image, std::move(rejection.kept));
     result.features = static_cast<int>(frame.size());

@@ -39,8 +39,9 @@ Frame FrameBuilder::build(std::uint64_t id, const RgbdFrame& image, const cv::Ma
   return build(id, image, extract(image, mask));
 }
 
-OrbFeatures FrameBuilder::extract(const RgbdFrame& image, const cv::Mat& mask) const {
-  return extractor_.extract(image.grey, mask);
+OrbFeatures FrameBuilder::extract(const RgbdFrame& image, const cv::Mat& mask,
+                                  OrbImageCache* cache) const {
+  return extractor_.extract(image.grey, mask, cache);
 }
 
 Frame FrameBuilder::build(std::uint64_t id, const RgbdFrame& image, OrbFeatures features) const {

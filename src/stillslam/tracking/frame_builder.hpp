@@ -31,7 +31,9 @@ class FrameBuilder {
                             const cv::Mat& mask = {}) const;
   // The two halves of build(), for a caller that filters the features in between (dynamic
   // feature rejection): extraction, then depth sampling and the frame.
-  [[nodiscard]] OrbFeatures extract(const RgbdFrame& image, const cv::Mat& mask = {}) const;
+  // `cache`: see OrbImageCache (a second extraction of the same image reuses the first's work).
+  [[nodiscard]] OrbFeatures extract(const RgbdFrame& image, const cv::Mat& mask = {},
+                                    OrbImageCache* cache = nullptr) const;
   [[nodiscard]] Frame build(std::uint64_t id, const RgbdFrame& image, OrbFeatures features) const;
   [[nodiscard]] const CameraRig& rig() const { return *rig_; }
   [[nodiscard]] const OrbExtractor& extractor() const { return extractor_; }
