@@ -180,8 +180,9 @@ void BM_InstanceMasks(benchmark::State& state) {
   });
 }
 
-// The epipolar test alone, with the points `combined` judges (potentially dynamic regions) and,
-// for the strategies that judge every movable box (ypl, yolov7_epipolar), all of those.
+// The epipolar test alone, with the points `combined` judges (those in potentially dynamic
+// regions' masks) and, for the strategies that judge every movable box (ypl, yolov7_epipolar),
+// all of those.
 void epipolar_test(benchmark::State& state, bool judge_every_movable_box) {
   const Fixture& f = fixture();
   std::unique_ptr<EpipolarCheck> check;
@@ -199,7 +200,9 @@ void epipolar_test(benchmark::State& state, bool judge_every_movable_box) {
         if (region.is_movable() && region.in_box(frame.features.keypoints[i].pt)) {
           reference[i] = false;
           judged[i] = judged[i] || judge_every_movable_box ||
-                      region.motion.category == MotionCategory::potentially_dynamic;
+                      (region.motion.category == MotionCategory::potentially_dynamic &&
+                       region.near_mask(frame.features.keypoints[i].pt,
+                                        f.settings.dynamics.mask_margin_px));
         }
       }
     }

@@ -82,7 +82,12 @@ struct DynamicsSettings {
   int mask_margin_px = 2;
   // Dynamics.carriedMaskMaxAgeMs: in real-time mode, how old an earlier frame's detections may
   // be and still be carried (warped) to a frame the detector has not reached; older ones are
-  // not used. See carried_detections.hpp.
+  // not used. See carried_detections.hpp. carried_mask_study on Bonn crowd (362 people, camera
+  // motion from the deterministic trajectory, predicted at constant velocity), mean pixel IoU
+  // of the carried mask with the frame's own at 33 / 100 / 167 / 200 / 233 / 300 ms: 0.80 /
+  // 0.65 / 0.55 / 0.51 / 0.47 / 0.41 (left unwarped: 0.78 / 0.58 / 0.45 / 0.40 / 0.36 / 0.30).
+  // A mask is used while it shares more with the person than it gets wrong (IoU >= 0.5):
+  // 200 ms, 6 frames at 30 Hz.
   double carried_max_age_ms = 200.0;
   EpipolarCheckSettings epipolar;
   RegionStateSettings region_state;
