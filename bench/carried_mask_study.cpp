@@ -6,7 +6,9 @@
 // i-1 and i-2, as the tracker predicts it. Each of frame i's own masks of a class that moves by
 // itself is scored against the carried mask of the same class that overlaps it most: pixel IoU,
 // precision (carried pixels on the object) and recall (object pixels under the carried mask); an
-// object without one scores 0. "unwarped" scores the earlier masks left where they were.
+// object without one scores 0. "re-cut" is what tracking uses: the warped boxes' masks cut
+// again from frame i's depth (recut_from_depth); "warped" the warped masks themselves;
+// "unwarped" the earlier masks left where they were.
 //
 //   carried_mask_study --dataset ../shared/data/bonn_crowd_f000-399
 //                      --trajectory /tmp/bonn_det/trajectory.txt --max-age 12
@@ -138,9 +140,10 @@ int main(int argc, char** argv) {
   };
   const DetectionCarrier carrier(settings.camera.camera, 1e9, moves_by_itself);
   const double frame_ms = 1000.0 / settings.camera.fps;
-  std::cout << fmt::format("{:>4} {:>7} {:>7}   {:^20}   {:^20}\n", "age", "ms", "objects",
-                           "warped IoU P R", "unwarped IoU P R");
+  std::cout << fmt::format("{:>4} {:>7} {:>7}   {:^20}   {:^20}   {:^20}\n", "age", "ms", "objects",
+                           "re-cut IoU P R", "warped IoU P R", "unwarped IoU P R");
   for (int age = 1; age <= max_age; ++age) {
+    Score recut;
     Score warped;
     Score unwarped;
     for (std::size_t i = std::max(first, static_cast<std::size_t>(age) + 2); i <= last; ++i) {
@@ -159,12 +162,14 @@ int main(int argc, char** argv) {
         motion.newest_from_previous = *poses[source] * poses[source - 1]->inverse();
       }
       const double time = detected[i].timestamp;
-      score_frame(detected[i].detections, carrier.carry(found, time, motion, size), policy, size,
-                  warped);
+      std::vector<Detection> carried = carrier.carry(found, time, motion, size);
+      score_frame(detected[i].detections, carried, policy, size, warped);
+      recut_from_depth(carried, detected[i].depth, size, settings.masks);
+      score_frame(detected[i].detections, carried, policy, size, recut);
       score_frame(detected[i].detections, detected[source].detections, policy, size, unwarped);
     }
-    std::cout << fmt::format("{:4d} {:7.0f} {:7d}   {}   {}\n", age, age * frame_ms, warped.objects,
-                             warped.row(), unwarped.row());
+    std::cout << fmt::format("{:4d} {:7.0f} {:7d}   {}   {}   {}\n", age, age * frame_ms,
+                             warped.objects, recut.row(), warped.row(), unwarped.row());
   }
   return 0;
 }

@@ -1,7 +1,8 @@
 // Carrying an earlier frame's detections to the current frame: a known camera motion and the
 // object's depth move a synthetic mask to where the object is seen now (checked against the
 // object rendered independently, by casting the new camera's rays onto it); a person goes on
-// moving as between its last two detections; and a detection past the expiry age is dropped.
+// moving as between its last two detections; the carried box takes its mask from the current
+// depth; and a detection past the expiry age is dropped.
 #include "stillslam/dynamics/carried_detections.hpp"
 
 #include <cmath>
@@ -160,7 +161,16 @@ TEST(CarriedDetections, APersonGoesOnMovingAsBetweenItsLastTwoDetections) {
   const CarriedCameraMotion still{SE3(), SE3()};
   const auto carried = carrier().carry(found, 1.15, still, kImage);
   ASSERT_EQ(carried.size(), 1U);
-  EXPECT_NEAR(carried[0].box.x, 218.0F, 0.5F);  // +6 px in the next 0.05 s
+  // +6 px in the next 0.05 s: the mask moved there; the box also keeps where the camera alone
+  // would have left the person (the extrapolation is a guess).
+  ASSERT_TRUE(carried[0].has_mask());
+  cv::Mat columns;
+  cv::reduce(carried[0].mask, columns, 0, cv::REDUCE_MAX);
+  cv::Point first_column;
+  cv::minMaxLoc(columns, nullptr, nullptr, nullptr, &first_column);
+  EXPECT_EQ(carried[0].mask_roi.x + first_column.x, 218);
+  EXPECT_NEAR(carried[0].box.x, 212.0F, 0.5F);
+  EXPECT_NEAR(carried[0].box.x + carried[0].box.width, 218.0F + 60.0F, 0.5F);
 
   // A chair (not a class that moves by itself) stays where the camera puts it.
   found.newest.detections[0].class_name = "chair";
@@ -179,6 +189,30 @@ TEST(CarriedDetections, AnExpiredDetectionIsNotCarried) {
   EXPECT_TRUE(young_enough.carry(found, 1.2, still, kImage).empty());
   EXPECT_TRUE(young_enough.expired(1.0, 1.2));
   EXPECT_FALSE(young_enough.expired(1.0, 1.1));
+}
+
+TEST(CarriedDetections, TheCarriedBoxGetsItsMaskFromTheCurrentDepth) {
+  // The person raised an arm since the detection, inside the carried box: the carried mask
+  // lacks it, the current depth has it.
+  const cv::Mat before = render(FlatObject{}, SE3());
+  Detection carried = detection_of(before);
+  const cv::Rect box = carried.mask_roi;
+  const cv::Rect arm(box.x + box.width / 2, box.y + 40, box.width / 2 - 1, 12);
+  cv::Mat now = before.clone();
+  now(arm).setTo(255);
+  const cv::Mat new_pixels = now & ~before;
+  ASSERT_GT(cv::countNonZero(new_pixels), 100);
+  std::vector<Detection> detections = {carried};
+  recut_from_depth(detections, depth_of(now, 2.0), kImage, InstanceMaskSettings{});
+  ASSERT_EQ(detections.size(), 1U);
+  const cv::Mat recut = full_image_mask(detections[0]);
+  EXPECT_GT(pixel_iou(recut, now), 0.9);
+  EXPECT_GT(cv::countNonZero(recut & new_pixels), cv::countNonZero(new_pixels) * 9 / 10);
+
+  // Without depth the warped mask stays.
+  std::vector<Detection> without_depth = {carried};
+  recut_from_depth(without_depth, {}, kImage, InstanceMaskSettings{});
+  EXPECT_EQ(pixel_iou(full_image_mask(without_depth[0]), before), 1.0);
 }
 
 TEST(PlaneHomography, IsTheIdentityWithoutMotionAndKRKInverseAtInfinity) {

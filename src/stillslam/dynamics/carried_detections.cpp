@@ -40,6 +40,22 @@ const Detection* same_object(const Detection& detection, const std::vector<Detec
   return match;
 }
 
+// `detection` with its box grown to hold `other` too, its mask kept where it was.
+Detection span_both(Detection detection, const cv::Rect2f& other, cv::Size image_size) {
+  if (other.empty()) {
+    return detection;
+  }
+  detection.box |= other;
+  const cv::Rect roi = pixel_rect(detection.box, image_size);
+  if (detection.has_mask()) {
+    cv::Mat mask(roi.size(), CV_8U, cv::Scalar(0));
+    detection.mask.copyTo(mask(detection.mask_roi - roi.tl()));
+    detection.mask = mask;
+  }
+  detection.mask_roi = roi;
+  return detection;
+}
+
 }  // namespace
 
 cv::Matx33d plane_homography(const PinholeCamera& camera, const SE3& later_from_earlier,
@@ -57,6 +73,29 @@ cv::Matx33d plane_homography(const PinholeCamera& camera, const SE3& later_from_
     }
   }
   return result;
+}
+
+void recut_from_depth(std::vector<Detection>& carried, const cv::Mat& depth, cv::Size image_size,
+                      const InstanceMaskSettings& masks, double widen_share) {
+  if (!masks.depth_masks || depth.empty()) {
+    return;
+  }
+  std::vector<Detection> recut = carried;
+  for (Detection& detection : recut) {
+    const auto grow_x = static_cast<float>(widen_share) * detection.box.width;
+    const auto grow_y = static_cast<float>(widen_share) * detection.box.height;
+    const cv::Rect2f widened(detection.box.x - grow_x, detection.box.y - grow_y,
+                             detection.box.width + 2 * grow_x, detection.box.height + 2 * grow_y);
+    detection.box = widened & cv::Rect2f(0.0F, 0.0F, static_cast<float>(image_size.width),
+                                         static_cast<float>(image_size.height));
+    detection.mask.release();
+  }
+  attach_instance_masks(recut, depth, image_size, masks);
+  for (std::size_t i = 0; i < carried.size(); ++i) {
+    if (recut[i].has_mask()) {
+      carried[i] = std::move(recut[i]);
+    }
+  }
 }
 
 DetectionCarrier::DetectionCarrier(PinholeCamera camera, double max_age_ms,
@@ -86,7 +125,8 @@ std::vector<Detection> DetectionCarrier::carry(const FrameDetections& found, dou
   carried.reserve(newest.detections.size());
   for (const Detection& detection : newest.detections) {
     const std::optional<float> depth = object_depth(detection, newest.depth);
-    cv::Matx33d homography = plane_homography(camera_, current_from_newest, depth);
+    const cv::Matx33d by_camera = plane_homography(camera_, current_from_newest, depth);
+    Detection moved = warp_detection(detection, by_camera, image_size);
     if (found.has_previous && interval > 0.0 && moves_by_itself_(detection)) {
       const cv::Matx33d camera_part = plane_homography(camera_, newest_from_previous, depth);
       if (const Detection* match =
@@ -96,10 +136,12 @@ std::vector<Detection> DetectionCarrier::carry(const FrameDetections& found, dou
             centre_of(detection.box) - apply(camera_part, centre_of(match->box));
         const double scale = (time - newest.timestamp) / interval;
         const cv::Matx33d shift(1, 0, scale * own.x, 0, 1, scale * own.y, 0, 0, 1);
-        homography = shift * homography;
+        // Extrapolated from two noisy boxes, the own motion is a guess: the mask goes where it
+        // says, the box spans both where it says and where the camera alone puts the object.
+        moved = span_both(warp_detection(detection, shift * by_camera, image_size), moved.box,
+                          image_size);
       }
     }
-    Detection moved = warp_detection(detection, homography, image_size);
     if (!moved.box.empty()) {
       carried.push_back(std::move(moved));
     }

@@ -73,6 +73,7 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
   } else {
     outcome.detections_expired = carrier_.expired(found.newest.timestamp, image.timestamp);
     detections = carried(found, image.timestamp, predicted_pose_cw, image.grey.size());
+    recut_from_depth(detections, image.depth, image.grey.size(), settings_.masks);
   }
   outcome.regions = make_semantic_regions(std::move(detections), settings_.policy);
   outcome.classification = filter_.classify(image.grey, features, outcome.regions);

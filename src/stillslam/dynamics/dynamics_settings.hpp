@@ -81,14 +81,15 @@ struct DynamicsSettings {
   // 0.84 / 0.86 / 0.84.
   int mask_margin_px = 2;
   // Dynamics.carriedMaskMaxAgeMs: in real-time mode, how old an earlier frame's detections may
-  // be and still be carried (warped) to a frame the detector has not reached; older ones are
-  // not used. See carried_detections.hpp. carried_mask_study on Bonn crowd (362 people, camera
-  // motion from the deterministic trajectory, predicted at constant velocity), mean pixel IoU
-  // of the carried mask with the frame's own at 33 / 100 / 167 / 200 / 233 / 300 ms: 0.80 /
-  // 0.65 / 0.55 / 0.51 / 0.47 / 0.41 (left unwarped: 0.78 / 0.58 / 0.45 / 0.40 / 0.36 / 0.30).
-  // A mask is used while it shares more with the person than it gets wrong (IoU >= 0.5):
-  // 200 ms, 6 frames at 30 Hz.
-  double carried_max_age_ms = 200.0;
+  // be and still be carried to a frame the detector has not reached (warped, then re-cut from
+  // this frame's depth: carried_detections.hpp); older ones are not used. carried_mask_study
+  // on Bonn crowd (362 people; camera motion from the deterministic trajectory, predicted at
+  // constant velocity), mean pixel IoU of the carried mask with the frame's own mask at
+  // 33 / 200 / 400 / 600 / 700 / 733 / 1000 ms: 0.88 / 0.76 / 0.62 / 0.53 / 0.50 / 0.49 / 0.43
+  // (warped without the re-cut 0.80 / 0.52 / 0.34 / 0.27 / 0.24 / 0.23 / 0.18; left where
+  // they were 0.78 / 0.40 / 0.26 / 0.24 / 0.23 / 0.23 / 0.17). A mask is used while it shares
+  // more with the person than it gets wrong (IoU >= 0.5): 700 ms, 21 frames at 30 Hz.
+  double carried_max_age_ms = 700.0;
   EpipolarCheckSettings epipolar;
   RegionStateSettings region_state;
   MobilitySettings mobility;
