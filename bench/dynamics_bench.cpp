@@ -1,7 +1,9 @@
 // The dynamics stage of a frame on consecutive real frames (bonn_crowd_f000-399, people walking
 // through the view), part by part: instance masks from boxes and depth, the epipolar test, the
 // whole keypoint classification (membership, epipolar test, region state, eq. 1), the moving
-// objects' mask, the second feature extraction, and the whole stage (DynamicRejection::process).
+// objects' mask, the second feature extraction (from scratch, and on the first one's
+// OrbImageCache as tracking runs it), and the whole stage (DynamicRejection::process, inline
+// detection as in deterministic mode).
 // The detector runs once per frame in setup and its boxes are replayed, so the network's time is
 // not in any number here (detector_bench has it). Each iteration takes the next frame of the
 // window in order (the epipolar test compares frames two apart), wrapping at its end.
@@ -30,7 +32,7 @@ namespace {
 
 using namespace stillslam;
 
-constexpr std::size_t kFirstFrame = 120;  // people in view, walking across
+constexpr std::size_t kFirstFrame = 240;  // people walking across, chairs and tables
 constexpr std::size_t kFrames = 30;       // one second of the sequence
 
 std::filesystem::path shared_dir() {
