@@ -80,6 +80,16 @@ struct DynamicsSettings {
   // recall against the ground-truth masks was 0.91 / 0.94 / 0.97 with 0 / 1 / 2 px, precision
   // 0.84 / 0.86 / 0.84.
   int mask_margin_px = 2;
+  // Dynamics.carriedMaskMaxAgeMs: in real-time mode, how old an earlier frame's detections may
+  // be and still be carried to a frame the detector has not reached (warped, then re-cut from
+  // this frame's depth: carried_detections.hpp); older ones are not used. carried_mask_study
+  // on Bonn crowd (362 people; camera motion from the deterministic trajectory, predicted at
+  // constant velocity), mean pixel IoU of the carried mask with the frame's own mask at
+  // 33 / 200 / 400 / 600 / 700 / 733 / 1000 ms: 0.88 / 0.76 / 0.62 / 0.53 / 0.50 / 0.49 / 0.43
+  // (warped without the re-cut 0.80 / 0.52 / 0.34 / 0.27 / 0.24 / 0.23 / 0.18; left where
+  // they were 0.78 / 0.40 / 0.26 / 0.24 / 0.23 / 0.23 / 0.17). A mask is used while it shares
+  // more with the person than it gets wrong (IoU >= 0.5): 700 ms, 21 frames at 30 Hz.
+  double carried_max_age_ms = 700.0;
   EpipolarCheckSettings epipolar;
   RegionStateSettings region_state;
   MobilitySettings mobility;
