@@ -235,6 +235,24 @@ TEST(EurocDatasetErrors, MissingFiles) {
   }
 }
 
+// Found by fuzz/euroc_camera_fuzzer: on this input OpenCV's YAML parser throws
+// std::length_error, not cv::Exception, which used to escape read_euroc_camera().
+TEST(EurocCameraYamlErrors, InputThatMakesOpenCvThrowLengthErrorIsAnError) {
+  test::TempDir dir;
+  const auto yaml = dir / "sensor.yaml";
+  test::write_file(yaml, " c:4\n :");
+  expect_error([&] { (void)read_euroc_camera(yaml); }, {"sensor.yaml", "cannot be parsed as YAML"});
+}
+
+// Found by fuzz/euroc_camera_fuzzer: OpenCV 4.6's YAML parser loops forever on this file.
+TEST(EurocCameraYamlErrors, ValueOnADocumentMarkerLineIsAnErrorNotAHang) {
+  test::TempDir dir;
+  const auto yaml = dir / "sensor.yaml";
+  test::write_file(yaml, "----S--\n----\n ");
+  expect_error([&] { (void)read_euroc_camera(yaml); },
+               {"sensor.yaml", "line 1", "document marker"});
+}
+
 struct BrokenCsv {
   std::string name;
   std::string text;

@@ -171,6 +171,26 @@ TEST(SettingsFileErrors, SyntaxErrorCarriesOpenCvsLineNumber) {
                                             HasSubstr("Missing , between the elements"))));
 }
 
+// Inputs OpenCV's YAML parser mishandles, found by the fuzzers: "length_error" makes it throw
+// std::length_error, not cv::Exception, which used to escape load_settings() without naming the
+// file (fuzz/settings_fuzzer); "marker" is the shape of input OpenCV 4.6's parser loops forever
+// on (fuzz/euroc_camera_fuzzer found it in sensor.yaml; settings files use the same parser).
+TEST(SettingsFileErrors, InputsOpenCvMishandlesAreErrorsNamingTheFile) {
+  struct Case {
+    std::string name;
+    std::string text;
+    std::string problem;
+  };
+  for (const Case& c : {Case{"length_error", "%YAML:1.0\n c:4\n :", "cannot be parsed"},
+                        Case{"marker", "%YAML:1.0\n--- - a\n--- -\n ", "line 2: '--- - a'"}}) {
+    test::TempDir dir;
+    const auto file = write_text(dir, c.name + ".yaml", c.text);
+    EXPECT_THAT(
+        [&] { (void)load_settings(file); },
+        ::testing::ThrowsMessage<Error>(AllOf(HasSubstr(c.name + ".yaml"), HasSubstr(c.problem))));
+  }
+}
+
 TEST(SettingsFileWarnings, UnknownKeysAreNamedWithFileAndSuggestion) {
   test::TempDir dir;
   const auto file = write_text(dir, "typo.yaml",

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "stillslam/io/image_validation.hpp"
 #include "stillslam/util/error.hpp"
+#include "stillslam/util/opencv_yaml.hpp"
 
 namespace stillslam {
 namespace {
@@ -213,6 +215,7 @@ EurocCamera read_euroc_camera(const std::filesystem::path& sensor_yaml) {
     throw Error(sensor_yaml, "missing: the camera calibration sensor.yaml does not exist");
   }
   std::string text = read_text(sensor_yaml);
+  check_yaml_for_opencv(sensor_yaml, text);
   if (!text.starts_with("%YAML")) {
     text = "%YAML:1.0\n" + text;  // ASL files omit the header OpenCV insists on
   }
@@ -220,7 +223,9 @@ EurocCamera read_euroc_camera(const std::filesystem::path& sensor_yaml) {
   try {
     storage.open(text,
                  cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {
+    // Not only cv::Exception: OpenCV's YAML parser lets std::length_error out on some malformed
+    // input (found by fuzz/euroc_camera_fuzzer).
     throw Error(sensor_yaml, "cannot be parsed as YAML: " + std::string(e.what()));
   }
   if (!storage.isOpened() || !storage.root().isMap()) {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <utility>
 
@@ -12,6 +14,7 @@
 #include "stillslam/settings/setting_value.hpp"
 #include "stillslam/settings/settings_registry.hpp"
 #include "stillslam/util/error.hpp"
+#include "stillslam/util/opencv_yaml.hpp"
 
 namespace stillslam {
 namespace {
@@ -22,12 +25,13 @@ struct FileEntry {
 };
 
 // ORB-SLAM's files are OpenCV FileStorage YAML, which OpenCV refuses without its header line;
-// say so plainly instead of passing on OpenCV's "Input file is invalid".
-void require_filestorage_header(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string first_line;
-  std::getline(in, first_line);
-  if (!first_line.starts_with("%YAML")) {
+// say so plainly instead of passing on OpenCV's "Input file is invalid". The lines OpenCV's
+// parser would hang on are refused too.
+void require_filestorage_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  check_yaml_for_opencv(file, text);
+  if (!text.starts_with("%YAML")) {
     throw Error(file,
                 "not an OpenCV FileStorage YAML file: the first line must be %YAML:1.0, "
                 "as in ORB-SLAM's settings files");
@@ -41,11 +45,13 @@ std::vector<FileEntry> read_entries(const std::filesystem::path& file) {
   if (std::filesystem::is_directory(file)) {
     throw Error(file, "is a folder, not a settings file");
   }
-  require_filestorage_header(file);
+  require_filestorage_text(file);
   cv::FileStorage storage;
   try {
     storage.open(file.string(), cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {
+    // Not only cv::Exception: OpenCV's YAML parser lets std::length_error out on some malformed
+    // input (found by fuzz/settings_fuzzer).
     throw Error(file, "cannot be parsed as OpenCV FileStorage YAML: " + std::string(e.what()));
   }
   if (!storage.isOpened()) {

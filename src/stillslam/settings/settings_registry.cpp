@@ -415,6 +415,15 @@ std::optional<std::string> closest_setting_key(std::string_view name) {
     std::vector<std::string_view> names{key.name};
     names.insert(names.end(), key.aliases.begin(), key.aliases.end());
     for (std::string_view candidate : names) {
+      // The distance is at least the length difference: skipping those candidates keeps a long
+      // unknown key (a garbled file, fuzz/overrides_fuzzer's inputs) from costing its length
+      // times every key's.
+      const std::size_t length_gap = wanted.size() > candidate.size()
+                                         ? wanted.size() - candidate.size()
+                                         : candidate.size() - wanted.size();
+      if (length_gap >= best_distance) {
+        continue;
+      }
       const std::size_t distance = edit_distance(wanted, lower(candidate));
       if (distance < best_distance) {
         best_distance = distance;

@@ -1,0 +1,32 @@
+// The lines OpenCV's YAML parser would hang on are refused; ordinary files pass.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "stillslam/util/error.hpp"
+#include "stillslam/util/opencv_yaml.hpp"
+
+namespace stillslam {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+TEST(OpenCvYamlCheck, AcceptsDocumentMarkersAloneAndCommentRules) {
+  EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", "%YAML:1.0\n---\nCamera.fx: 500\n"));
+  EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", "%YAML:1.0\n--- \t\r\n--- # second\n"));
+  EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", "#-------------\n a: ----x\n"));
+  EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", ""));
+}
+
+// The inputs fuzz/euroc_camera_fuzzer found: OpenCV 4.6's parser loops forever on them.
+TEST(OpenCvYamlCheck, RefusesAValueOnADocumentMarkersLineNamingFileAndLine) {
+  EXPECT_THAT([] { check_yaml_for_opencv("sensor.yaml", "----S--\n----\n "); },
+              ::testing::ThrowsMessage<Error>(AllOf(HasSubstr("sensor.yaml"), HasSubstr("line 1"),
+                                                    HasSubstr("document marker"))));
+  EXPECT_THAT([] { check_yaml_for_opencv("s.yaml", "%YAML:1.0\n--- - a\n--- -\n "); },
+              ::testing::ThrowsMessage<Error>(
+                  AllOf(HasSubstr("s.yaml"), HasSubstr("line 2"), HasSubstr("'--- - a'"))));
+}
+
+}  // namespace
+}  // namespace stillslam
