@@ -21,9 +21,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 option(STILLSLAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STILLSLAM_BUILD_TESTS "Build the test suite" ON)
 option(STILLSLAM_BUILD_BENCH "Build the benchmarks" ON)
+option(STILLSLAM_FUZZ "Build only the libFuzzer targets of the input parsers (clang; fuzz/)" OFF)
 
 include(cmake/StillslamWarnings.cmake)
 include(cmake/StillslamDependencies.cmake)
+
+# The fuzz flavour builds the parsers' sources and the fuzz targets, nothing else: the whole
+# library under clang with three sanitizers would take most of an hour on 2 cores.
+if(STILLSLAM_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 add_subdirectory(src/stillslam)
 add_subdirectory(apps/stillslam)

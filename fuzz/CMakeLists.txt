@@ -1,0 +1,48 @@
+# libFuzzer targets, one per parser of outside input (scripts/fuzz.sh builds and runs them).
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "STILLSLAM_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+endif()
+
+# Only the sources the parsers need, instrumented for coverage and checked by ASan + UBSan.
+set(src ${PROJECT_SOURCE_DIR}/src/stillslam)
+add_library(stillslam_parsers STATIC
+  ${src}/util/atomic_file.cpp
+  ${src}/util/opencv_yaml.cpp
+  ${src}/geometry/so3.cpp
+  ${src}/geometry/se3.cpp
+  ${src}/camera/pinhole_camera.cpp
+  ${src}/dynamics/dynamics_settings.cpp
+  ${src}/semantics/class_policy.cpp
+  ${src}/settings/setting_value.cpp
+  ${src}/settings/settings_registry.cpp
+  ${src}/settings/settings.cpp
+  ${src}/settings/semantic_setting_keys.cpp
+  ${src}/semantics/coco_classes.cpp
+  ${src}/io/tum_file_list.cpp
+  ${src}/io/trajectory_io.cpp
+  ${src}/io/image_validation.cpp
+  ${src}/io/rgbd_dataset.cpp
+  ${src}/io/euroc_dataset.cpp
+  ${src}/io/ground_truth_masks.cpp
+  ${src}/loop/binary_descriptor.cpp
+  ${src}/loop/bow_vector.cpp
+  ${src}/loop/vocabulary.cpp
+  ${src}/loop/vocabulary_file.cpp)
+target_include_directories(stillslam_parsers PUBLIC ${PROJECT_SOURCE_DIR}/src
+                                                    ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(stillslam_parsers SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(stillslam_parsers
+  PUBLIC Eigen3::Eigen ${OpenCV_LIBS} spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE stillslam_warnings)
+# -fno-sanitize-recover: a UBSan finding aborts, so libFuzzer records it as a crash.
+set(stillslam_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                         -fno-omit-frame-pointer -g)
+target_compile_options(stillslam_parsers PUBLIC ${stillslam_fuzz_flags})
+target_link_options(stillslam_parsers PUBLIC -fsanitize=address,undefined)
+
+foreach(target settings overrides tum_list rgbd_dataset trajectory euroc_camera euroc_csv vocabulary
+               ground_truth_masks)
+  add_executable(${target}_fuzzer ${target}_fuzzer.cpp)
+  target_link_libraries(${target}_fuzzer PRIVATE stillslam_parsers stillslam_warnings)
+  target_link_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer)
+endforeach()

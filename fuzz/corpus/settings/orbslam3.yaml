@@ -1,0 +1,24 @@
+%YAML:1.0
+File.version: "1.0"
+Camera.type: "PinHole"
+Camera1.fx: 517.3
+Camera1.fy: 516.5
+Camera1.cx: 318.6
+Camera1.cy: 255.3
+Camera1.k1: 0.2624
+Camera1.k2: -0.9531
+Camera1.p1: -0.0054
+Camera1.p2: 0.0026
+Camera.width: 640
+Camera.height: 480
+Camera.fps: 30
+Camera.RGB: 1
+Stereo.ThDepth: 40.0
+Stereo.b: 0.07732
+RGBD.DepthMapFactor: 5000.0
+ORBextractor.nFeatures: 1000
+ORBextractor.scaleFactor: 1.2
+ORBextractor.nLevels: 8
+ORBextractor.iniThFAST: 20
+ORBextractor.minThFAST: 7
+Viewer.KeyFrameSize: 0.05

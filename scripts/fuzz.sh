@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz/, build-fuzz/) and runs each for its share of SECONDS
+# (default 600). Prints per target the executions and whether anything was found; exits 1 when a
+# target found a crash, a hang, a leak or a sanitizer report (the inputs land in
+# build-fuzz/findings/<target>/), 2 for a usage or build problem.
+#
+# Seeds: the hand-made files in fuzz/corpus/<target>/ and, when ../shared exists, the real
+# settings files, TUM lists and ground truth of its datasets (copied into build-fuzz/seeds/, never
+# into the repository). Without ../shared only the hand-made seeds are used. What the fuzzers find
+# interesting is kept in build-fuzz/corpus/<target>/, so later runs start from where this one
+# stopped.
+#
+# clang and libFuzzer come from Debian (clang, libfuzzer-14-dev); they are installed here (root or
+# sudo) rather than by install_dependencies.sh, so the normal build never needs clang.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+seconds="${1:-600}"
+if ! [[ "$seconds" =~ ^[0-9]+$ ]] || ((seconds < 1)); then
+  echo "usage: scripts/fuzz.sh [SECONDS]   (total fuzzing time, shared by the targets)" >&2
+  exit 2
+fi
+jobs="${STILLSLAM_JOBS:-$(nproc)}"
+build="$root/build-fuzz"
+shared="$root/../shared"
+targets=(settings overrides tum_list rgbd_dataset trajectory euroc_camera euroc_csv vocabulary
+  ground_truth_masks)
+
+have_libfuzzer() {
+  command -v clang++ >/dev/null 2>&1 &&
+    clang++ -print-file-name=libclang_rt.fuzzer-x86_64.a 2>/dev/null | grep -q /
+}
+if ! have_libfuzzer; then
+  sudo=()
+  ((EUID == 0)) || sudo=(sudo)
+  echo "fuzz.sh: installing clang and libFuzzer (Debian packages clang, libfuzzer-14-dev)"
+  "${sudo[@]}" apt-get install -y --no-install-recommends clang libfuzzer-14-dev
+fi
+
+generator=()
+command -v ninja >/dev/null 2>&1 && generator=(-G Ninja)
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
+# -O1: the sanitizers' usual level; fast enough and keeps the stack traces readable.
+CXX=clang++ cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSTILLSLAM_FUZZ=ON -DSTILLSLAM_BUILD_TESTS=OFF \
+  -DSTILLSLAM_BUILD_BENCH=OFF >/dev/null
+cmake --build "$build" -j "$jobs" || exit 2
+
+# Real files as seeds. Lists and trajectories are cut to their first 40 lines: the fuzzer learns
+# the format from a few lines, and short inputs run many times faster.
+seeds="$build/seeds"
+rm -rf "$seeds"
+for target in "${targets[@]}"; do mkdir -p "$seeds/$target"; done
+cp "$root"/settings/*.yaml "$seeds/settings/"
+if [[ -d "$shared/data" ]]; then
+  n=0
+  while IFS= read -r -d '' dataset; do
+    n=$((n + 1))
+    [[ -f "$dataset/orbslam_settings.yaml" ]] && cp "$dataset/orbslam_settings.yaml" "$seeds/settings/$n.yaml"
+    for list in rgb depth; do
+      [[ -f "$dataset/$list.txt" ]] && { printf '\x01'; head -n 40 "$dataset/$list.txt"; } >"$seeds/tum_list/$n-$list.txt"
+    done
+    if [[ -f "$dataset/associations.txt" ]]; then
+      { printf '\x03'; head -n 40 "$dataset/associations.txt"; } >"$seeds/tum_list/$n-associations.txt"
+      { printf '\x00'; head -n 40 "$dataset/associations.txt"; } >"$seeds/rgbd_dataset/$n-associations.txt"
+    fi
+    [[ -f "$dataset/rgb.txt" ]] && { printf '\x01'; head -n 40 "$dataset/rgb.txt"; } >"$seeds/rgbd_dataset/$n-rgb.txt"
+    [[ -f "$dataset/groundtruth.txt" ]] && head -n 40 "$dataset/groundtruth.txt" >"$seeds/trajectory/$n-groundtruth.txt"
+    [[ -f "$dataset/masks.txt" ]] && head -n 40 "$dataset/masks.txt" >"$seeds/ground_truth_masks/$n-masks.txt"
+  done < <(find "$shared/data" -mindepth 1 -maxdepth 2 -type d -print0 | sort -z)
+  echo "fuzz.sh: seeds from $shared/data and fuzz/corpus/"
+else
+  echo "fuzz.sh: no ../shared; hand-made seeds from fuzz/corpus/ only"
+fi
+
+share=$((seconds / ${#targets[@]}))
+((share >= 1)) || share=1
+found=0
+summary=()
+for target in "${targets[@]}"; do
+  corpus="$build/corpus/$target"
+  findings="$build/findings/$target"
+  rm -rf "$findings"
+  mkdir -p "$corpus" "$findings"
+  log="$build/logs/$target.log"
+  mkdir -p "$(dirname "$log")"
+  # -timeout: an input that takes 10 s is a hang; -rss_limit_mb: one that needs 2 GB is a bug.
+  status=0
+  "$build/${target}_fuzzer" "$corpus" "$seeds/$target" "$root/fuzz/corpus/$target" \
+    -max_total_time="$share" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="$findings/" >"$log" 2>&1 || status=$?
+  executions="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)"
+  artifacts="$(find "$findings" -type f | wc -l)"
+  if ((status != 0 || artifacts > 0)); then
+    found=1
+    summary+=("$(printf '%-20s %10s executions  FOUND (exit %d, %d inputs in %s; log %s)' \
+      "$target" "${executions:-?}" "$status" "$artifacts" "$findings" "$log")")
+  else
+    summary+=("$(printf '%-20s %10s executions  nothing found' "$target" "${executions:-?}")")
+  fi
+done
+echo "fuzz.sh: ${#targets[@]} targets, ${share} s each"
+printf '%s\n' "${summary[@]}"
+exit "$found"
