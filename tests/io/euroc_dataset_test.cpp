@@ -288,6 +288,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BrokenCsv{"missing_image",
                                 "1403636579763555584,absent.png\n",
                                 {"line 1: image 'absent.png' does not exist"}},
+                      // Found by fuzz/rgbd_dataset_fuzzer in the TUM lists; EuRoC's list had
+                      // the same std::filesystem_error on a name longer than the system allows.
+                      BrokenCsv{"image_name_too_long",
+                                "1403636579763555584," + std::string(300, 'g') + ".png\n",
+                                {"line 1: image 'ggg", "does not exist"}},
                       BrokenCsv{"empty", "#timestamp [ns],filename\n", {"lists no images"}}),
     [](const auto& info) { return info.param.name; });
 

@@ -234,6 +234,12 @@ INSTANTIATE_TEST_SUITE_P(
                        "rgb.txt",
                        "100.000000 rgb/gone.png\n",
                        {"none of the 1 listed colour images exists", "rgb/gone.png"}},
+        // Found by fuzz/rgbd_dataset_fuzzer: a name longer than the system allows (ENAMETOOLONG)
+        // made std::filesystem throw instead of counting as a missing image.
+        BrokenListCase{"rgb_name_too_long",
+                       "rgb.txt",
+                       "100.000000 rgb/" + std::string(300, 'g') + ".png\n",
+                       {"none of the 1 listed colour images exists", "rgb/ggg"}},
         BrokenListCase{
             "depth_malformed", "depth.txt", "# depth\n100.010000\n", {"line 2: expected 2 values"}},
         BrokenListCase{"depth_empty", "depth.txt", "# depth maps\n", {"lists no images"}}),

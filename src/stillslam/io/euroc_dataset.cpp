@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 #include <fmt/format.h>
 #include <opencv2/core/persistence.hpp>
@@ -178,7 +179,8 @@ std::vector<CameraImage> read_camera_list(const std::filesystem::path& camera_fo
                               previous_line));
     }
     const auto path = (camera_folder / "data" / row.values[1]).lexically_normal();
-    if (!std::filesystem::is_regular_file(path)) {
+    std::error_code refused;  // a name too long for the system is no image either
+    if (!std::filesystem::is_regular_file(path, refused)) {
       throw Error(csv, fmt::format("line {}: image '{}' does not exist ({})", row.line,
                                    row.values[1], path.string()));
     }

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <iterator>
 #include <optional>
+#include <system_error>
 #include <vector>
 
 #include <fmt/format.h>
@@ -85,7 +86,8 @@ void check_complete(const std::filesystem::path& file, const std::vector<unsigne
 }
 
 cv::Mat decode(const std::filesystem::path& file, int width, int height) {
-  if (!std::filesystem::exists(file)) {
+  std::error_code refused;  // a listed name too long for the system does not exist either
+  if (!std::filesystem::exists(file, refused)) {
     throw ImageError(file, "image file does not exist");
   }
   const std::vector<unsigned char> bytes = read_bytes(file);

@@ -1,6 +1,7 @@
 #include "stillslam/io/rgbd_dataset.hpp"
 
 #include <algorithm>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -27,7 +28,10 @@ void require_some_image(const std::filesystem::path& list,
                         const std::vector<std::filesystem::path>& images, const char* what) {
   if (!images.empty() &&
       std::none_of(images.begin(), images.end(), [](const std::filesystem::path& image) {
-        return std::filesystem::is_regular_file(image);
+        // The names come from the list: one the system refuses (too long) is no image either,
+        // not a std::filesystem_error (found by fuzz/rgbd_dataset_fuzzer).
+        std::error_code refused;
+        return std::filesystem::is_regular_file(image, refused);
       })) {
     throw Error(list, fmt::format("none of the {} listed {} images exists (the first would be "
                                   "{}): is this the dataset's folder?",
