@@ -235,6 +235,24 @@ TEST(EurocDatasetErrors, MissingFiles) {
   }
 }
 
+// Found by fuzz/euroc_camera_fuzzer: on this input OpenCV's YAML parser throws
+// std::length_error, not cv::Exception, which used to escape read_euroc_camera().
+TEST(EurocCameraYamlErrors, InputThatMakesOpenCvThrowLengthErrorIsAnError) {
+  test::TempDir dir;
+  const auto yaml = dir / "sensor.yaml";
+  test::write_file(yaml, " c:4\n :");
+  expect_error([&] { (void)read_euroc_camera(yaml); }, {"sensor.yaml", "cannot be parsed as YAML"});
+}
+
+// Found by fuzz/euroc_camera_fuzzer: OpenCV 4.6's YAML parser loops forever on this file.
+TEST(EurocCameraYamlErrors, ValueOnADocumentMarkerLineIsAnErrorNotAHang) {
+  test::TempDir dir;
+  const auto yaml = dir / "sensor.yaml";
+  test::write_file(yaml, "----S--\n----\n ");
+  expect_error([&] { (void)read_euroc_camera(yaml); },
+               {"sensor.yaml", "line 1", "document marker"});
+}
+
 struct BrokenCsv {
   std::string name;
   std::string text;
@@ -270,6 +288,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BrokenCsv{"missing_image",
                                 "1403636579763555584,absent.png\n",
                                 {"line 1: image 'absent.png' does not exist"}},
+                      // Found by fuzz/rgbd_dataset_fuzzer in the TUM lists; EuRoC's list had
+                      // the same std::filesystem_error on a name longer than the system allows.
+                      BrokenCsv{"image_name_too_long",
+                                "1403636579763555584," + std::string(300, 'g') + ".png\n",
+                                {"line 1: image 'ggg", "does not exist"}},
                       BrokenCsv{"empty", "#timestamp [ns],filename\n", {"lists no images"}}),
     [](const auto& info) { return info.param.name; });
 
