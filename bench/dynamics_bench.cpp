@@ -26,6 +26,7 @@
 #include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/settings/settings.hpp"
+#include "stillslam/system/tracker_factory.hpp"
 #include "stillslam/tracking/frame_builder.hpp"
 
 namespace {
@@ -82,24 +83,8 @@ struct Fixture {
   std::vector<BenchFrame> frames;
   std::map<const uchar*, std::vector<Detection>> boxes_by_pixels;
 
-  [[nodiscard]] DynamicRejectionSettings rejection() const {
-    DynamicRejectionSettings rejection;
-    rejection.detector = settings.detector;
-    rejection.policy = settings.class_policy;
-    rejection.masks = settings.masks;
-    rejection.dynamics = settings.dynamics;
-    return rejection;
-  }
+  [[nodiscard]] DynamicRejectionSettings rejection() const { return rejection_settings(settings); }
 };
-
-std::shared_ptr<const CameraRig> rig_of(const Settings& settings) {
-  auto rig = std::make_shared<CameraRig>();
-  rig->sensor = SensorKind::rgbd;
-  rig->camera = settings.camera.camera;
-  rig->bf = settings.camera.bf;
-  rig->depth_map_factor = settings.depth.depth_map_factor;
-  return rig;
-}
 
 void prepare(Fixture& fixture) {
   const auto root = shared_dir() / "data/bonn_crowd_f000-399";
@@ -109,7 +94,7 @@ void prepare(Fixture& fixture) {
   }
   fixture.settings = load_settings(root / "orbslam_settings.yaml").settings;
   fixture.settings.detector.models_dir = shared_dir() / "models";
-  fixture.rig = rig_of(fixture.settings);
+  fixture.rig = make_rgbd_rig(fixture.settings);
   fixture.builder = std::make_unique<FrameBuilder>(fixture.rig, fixture.settings.orb);
   const RgbdDataset dataset = RgbdDataset::open_tum(root);
   RgbdImageExpectations expect;

@@ -39,6 +39,15 @@ std::shared_ptr<const CameraRig> make_rgbd_rig(const Settings& settings) {
   return rig;
 }
 
+DynamicRejectionSettings rejection_settings(const Settings& settings) {
+  DynamicRejectionSettings rejection;
+  rejection.detector = settings.detector;
+  rejection.policy = settings.class_policy;
+  rejection.masks = settings.masks;
+  rejection.dynamics = settings.dynamics;
+  return rejection;
+}
+
 std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool deterministic,
                                           const std::filesystem::path& vocabulary_file) {
   switch (settings.run.tracker) {
@@ -51,10 +60,7 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       slam.deterministic = deterministic;
       slam.loop.enabled = settings.run.loop_closing;
       slam.mapping.final_global_ba = settings.run.final_bundle_adjustment;
-      slam.rejection.detector = settings.detector;
-      slam.rejection.policy = settings.class_policy;
-      slam.rejection.masks = settings.masks;
-      slam.rejection.dynamics = settings.dynamics;
+      slam.rejection = rejection_settings(settings);
       // A keyframe at least once a second when mapping idles (ORB-SLAM2: max frames = fps).
       slam.tracking.keyframes.max_frames = static_cast<int>(std::lround(settings.camera.fps));
       slam.tracking.max_frame_gap_s = settings.run.max_frame_gap_s;

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "stillslam/dynamics/dynamic_rejection.hpp"
 #include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/map/camera_rig.hpp"
 #include "stillslam/settings/settings.hpp"
@@ -15,6 +16,9 @@ std::filesystem::path resolve_vocabulary_file(const Settings& settings,
                                               const std::filesystem::path& shipped_default);
 
 std::shared_ptr<const CameraRig> make_rgbd_rig(const Settings& settings);
+
+// The dynamic-feature rejection stage's settings (Semantics.*, Dynamics.*).
+DynamicRejectionSettings rejection_settings(const Settings& settings);
 
 std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool deterministic,
                                           const std::filesystem::path& vocabulary_file);
