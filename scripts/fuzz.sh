@@ -33,7 +33,9 @@ if ! have_libfuzzer; then
   sudo=()
   ((EUID == 0)) || sudo=(sudo)
   echo "fuzz.sh: installing clang and libFuzzer (Debian packages clang, libfuzzer-14-dev)"
-  "${sudo[@]}" apt-get install -y --no-install-recommends clang libfuzzer-14-dev
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+    clang libfuzzer-14-dev
 fi
 
 generator=()

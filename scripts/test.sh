@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The whole test suite: unit tests under ASan + UBSan, then the integration tests on the
-# release build (whole-system runs are too slow under the sanitizers), then the release build's
-# whole suite again as a fresh clone sees it, with ../shared and downloaded models hidden (tests
-# that need them must skip with a message, and nothing else may depend on them).
+# The whole test suite: unit tests under ASan + UBSan, a 90-second pass of the parsers' fuzzers,
+# the integration tests on the release build (whole-system runs are too slow under the
+# sanitizers), then the release build's whole suite again as a fresh clone sees it, with ../shared
+# and downloaded models hidden (tests that need them must skip with a message, and nothing else
+# may depend on them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_dependencies.sh"
@@ -10,6 +11,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh" sanitize
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-sanitize" -L unit --output-on-failure -j 2
+
+# A short pass of every parser's fuzzer (scripts/fuzz.sh SECONDS runs a longer one).
+"$root/scripts/fuzz.sh" 90
 
 "$root/scripts/build.sh" release
 ctest --test-dir "$root/build" -L integration --output-on-failure
