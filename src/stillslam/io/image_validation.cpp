@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <fstream>
 #include <initializer_list>
-#include <iterator>
 #include <optional>
 #include <system_error>
 #include <vector>
@@ -43,13 +42,14 @@ std::string depth_name(int depth) {
 }
 
 std::vector<unsigned char> read_bytes(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
+  // One read of the whole file: this runs for every image of a run (the prefetch thread).
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) {
     throw ImageError(file, "cannot be opened for reading");
   }
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                   std::istreambuf_iterator<char>());
-  if (in.bad()) {
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(in.tellg()));
+  in.seekg(0);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()))) {
     throw ImageError(file, "read error");
   }
   return bytes;
