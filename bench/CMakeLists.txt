@@ -17,14 +17,6 @@ stillslam_add_benchmark(detector_bench detector_bench.cpp)
 stillslam_add_benchmark(line_bench line_bench.cpp)
 stillslam_add_benchmark(dynamics_bench dynamics_bench.cpp)
 
-# The whole-system sequence benchmark (a plain program, not Google Benchmark: one run per
-# sequence is the measurement).
-add_executable(sequence_bench sequence_bench.cpp)
-target_link_libraries(sequence_bench PRIVATE stillslam stillslam_warnings CLI11::CLI11)
-target_compile_definitions(sequence_bench PRIVATE
-  STILLSLAM_SHARED_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/../shared"
-  STILLSLAM_DEFAULT_VOCABULARY="${PROJECT_SOURCE_DIR}/vocabulary/stillslam_orb_k10_l5.voc")
-
 # How carried (warped) masks compare with the frame's own by age: the measurement behind
 # Dynamics.carriedMaskMaxAgeMs (a plain program printing one table).
 add_executable(carried_mask_study carried_mask_study.cpp)

@@ -27,7 +27,10 @@ add_library(stillslam_parsers STATIC
   ${src}/loop/binary_descriptor.cpp
   ${src}/loop/bow_vector.cpp
   ${src}/loop/vocabulary.cpp
-  ${src}/loop/vocabulary_file.cpp)
+  ${src}/loop/vocabulary_file.cpp
+  ${src}/util/json_file.cpp
+  ${src}/benchmark/bench_jobs.cpp
+  ${src}/benchmark/bench_results.cpp)
 target_include_directories(stillslam_parsers PUBLIC ${PROJECT_SOURCE_DIR}/src
                                                     ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(stillslam_parsers SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
@@ -41,7 +44,7 @@ target_compile_options(stillslam_parsers PUBLIC ${stillslam_fuzz_flags})
 target_link_options(stillslam_parsers PUBLIC -fsanitize=address,undefined)
 
 foreach(target settings overrides tum_list rgbd_dataset trajectory euroc_camera euroc_csv vocabulary
-               ground_truth_masks)
+               ground_truth_masks bench_files)
   add_executable(${target}_fuzzer ${target}_fuzzer.cpp)
   target_link_libraries(${target}_fuzzer PRIVATE stillslam_parsers stillslam_warnings)
   target_link_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer)

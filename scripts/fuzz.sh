@@ -23,7 +23,7 @@ jobs="${STILLSLAM_JOBS:-$(nproc)}"
 build="$root/build-fuzz"
 shared="$root/../shared"
 targets=(settings overrides tum_list rgbd_dataset trajectory euroc_camera euroc_csv vocabulary
-  ground_truth_masks)
+  ground_truth_masks bench_files)
 
 have_libfuzzer() {
   command -v clang++ >/dev/null 2>&1 &&
@@ -53,6 +53,7 @@ seeds="$build/seeds"
 rm -rf "$seeds"
 for target in "${targets[@]}"; do mkdir -p "$seeds/$target"; done
 cp "$root"/settings/*.yaml "$seeds/settings/"
+for list in "$root"/bench/*.json; do { printf '\x00'; cat "$list"; } >"$seeds/bench_files/$(basename "$list")"; done
 if [[ -d "$shared/data" ]]; then
   n=0
   while IFS= read -r -d '' dataset; do

@@ -1,5 +1,5 @@
 add_executable(stillslam_cli main.cpp run_command.cpp eval_command.cpp report_command.cpp synth_command.cpp detect_command.cpp vocab_command.cpp
-  consistency_command.cpp dataset_settings.cpp)
+  consistency_command.cpp bench_command.cpp dataset_settings.cpp)
 set_target_properties(stillslam_cli PROPERTIES OUTPUT_NAME stillslam)
 target_link_libraries(stillslam_cli PRIVATE stillslam stillslam_warnings CLI11::CLI11)
 # The vocabulary trained by `stillslam vocab train` and committed with the sources.

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   stillslam::cli::add_detect_command(app);
   stillslam::cli::add_vocab_command(app);
   stillslam::cli::add_consistency_command(app);
+  stillslam::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

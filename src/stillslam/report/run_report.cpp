@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
 #include <map>
 
 #include "stillslam/eval/ate.hpp"
@@ -12,6 +11,7 @@
 #include "stillslam/report/svg_plot.hpp"
 #include "stillslam/util/atomic_file.hpp"
 #include "stillslam/util/error.hpp"
+#include "stillslam/util/json_file.hpp"
 
 namespace stillslam {
 namespace {
@@ -19,18 +19,6 @@ namespace {
 constexpr std::array<const char*, 3> kAxisNames = {"x", "y", "z"};
 constexpr std::array<const char*, 8> kPalette = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                                  "#9467bd", "#8c564b", "#e377c2", "#17becf"};
-
-nlohmann::json read_json(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) {
-    throw Error(file, "cannot open");
-  }
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& error) {
-    throw Error(file, std::string("not valid JSON: ") + error.what());
-  }
-}
 
 // Axes ordered by the ground truth's (or estimate's) extent, largest first: the "top" view shows
 // the two largest, the side view the largest against the smallest (the vertical axis of a
@@ -164,12 +152,12 @@ RunReportInput read_run_directory(const std::filesystem::path& run_dir) {
   RunReportInput input;
   input.title = std::filesystem::absolute(run_dir).lexically_normal().filename().string();
   input.estimate = read_tum_trajectory(run_dir / "trajectory.txt");
-  input.stats = read_json(run_dir / "stats.json");
+  input.stats = read_json_file(run_dir / "stats.json");
   if (std::filesystem::exists(run_dir / "groundtruth.txt")) {
     input.ground_truth = read_tum_trajectory(run_dir / "groundtruth.txt");
   }
   if (std::filesystem::exists(run_dir / "metrics.json")) {
-    input.metrics = read_json(run_dir / "metrics.json");
+    input.metrics = read_json_file(run_dir / "metrics.json");
   }
   return input;
 }

@@ -1,0 +1,1 @@
+stillslam_add_test(benchmark_tests unit bench_jobs_test.cpp bench_results_test.cpp)
