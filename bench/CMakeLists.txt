@@ -16,6 +16,12 @@ target_include_directories(optimize_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 stillslam_add_benchmark(detector_bench detector_bench.cpp)
 stillslam_add_benchmark(line_bench line_bench.cpp)
 stillslam_add_benchmark(dynamics_bench dynamics_bench.cpp)
+stillslam_add_benchmark(enhance_bench enhance_bench.cpp)
+
+# The blur measure over real sequences (a plain program printing one table): what
+# Enhance.blurThreshold is set from.
+add_executable(blur_survey blur_survey.cpp)
+target_link_libraries(blur_survey PRIVATE stillslam stillslam_warnings CLI11::CLI11)
 
 # How carried (warped) masks compare with the frame's own by age: the measurement behind
 # Dynamics.carriedMaskMaxAgeMs (a plain program printing one table).

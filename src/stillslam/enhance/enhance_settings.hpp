@@ -1,0 +1,44 @@
+#pragma once
+// Parameters of image enhancement before tracking (issue 12; the enhanced-YOLOv7 paper, seed
+// 000, deblurs every frame with DeblurGAN-v2 first). Without trained weights stillslam deblurs
+// by the camera's own predicted motion: a blur kernel per tile from the constant-velocity model,
+// the exposure time and the depth, then Wiener deconvolution. Only frames that are blurred and
+// moving are touched; the defaults' reasons are beside them.
+namespace stillslam {
+
+struct BlurMeasureSettings {
+  // Crete-Roffet et al. (2007), "The blur effect": the re-blurring low-pass filter's length.
+  // Their paper's 9 px, for images of a few hundred pixels across like ours.
+  int low_pass_length = 9;
+};
+
+struct DeblurSettings {
+  bool enabled = false;  // Enhance.enabled: off until measured on the user's camera
+  // Enhance.blurThreshold: a frame is deblurred only when its blur measure (0 sharp ... 1 flat)
+  // reaches this and its predicted kernel is long enough (below).
+  double blur_threshold = 0.45;
+  // Enhance.exposureMs: the shutter time. Kinect v1 / Xtion colour cameras expose for up to
+  // 30 ms indoors under auto exposure; 20 ms is a middle value. Set it from the camera.
+  double exposure_ms = 20.0;
+  // Enhance.minKernelPx: a predicted blur shorter than this (pixels) is left alone: features
+  // and detection survive a pixel or two, and a short kernel's deconvolution only adds noise.
+  double min_kernel_px = 2.0;
+  // A kernel longer than this is clipped: past it the constant-velocity prediction is not to be
+  // trusted (a jerk, a lost frame), and deconvolution of long kernels rings.
+  double max_kernel_px = 31.0;
+  // Enhance.noiseToSignal: the Wiener filter's 1/SNR. 8-bit images carry about 1 % noise;
+  // higher values ring less and sharpen less.
+  double noise_to_signal = 0.01;
+  // Enhance.tiles: the image is deblurred in tiles_x x tiles_y overlapping tiles, each with
+  // its own kernel from its own depth, since rotation and parallax blur each part differently.
+  int tiles_x = 4;
+  int tiles_y = 3;
+  // Depth assumed where a tile has none (and for cameras without depth), metres: indoor scenes
+  // are mostly 1-4 m away.
+  double fallback_depth_m = 2.0;
+  // Samples of the camera path across the exposure when drawing a kernel.
+  int kernel_samples = 32;
+  BlurMeasureSettings blur_measure;
+};
+
+}  // namespace stillslam

@@ -1,0 +1,2 @@
+stillslam_add_test(enhance_tests unit blur_measure_test.cpp motion_blur_kernel_test.cpp
+                   wiener_deconvolution_test.cpp motion_deblur_test.cpp)
