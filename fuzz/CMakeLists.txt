@@ -17,6 +17,7 @@ add_library(stillslam_parsers STATIC
   ${src}/settings/settings_registry.cpp
   ${src}/settings/settings.cpp
   ${src}/settings/semantic_setting_keys.cpp
+  ${src}/settings/enhance_setting_keys.cpp
   ${src}/semantics/coco_classes.cpp
   ${src}/io/tum_file_list.cpp
   ${src}/io/trajectory_io.cpp

@@ -195,8 +195,12 @@ BenchRow bench_row_from_json(BenchRow row, const json& stats,
   row.fps = value_or(summary, "fps", 0.0);
   for (const auto& [stage, timing] : member(summary, "stage_ms").items()) {
     if (timing.is_object()) {
-      row.stage_ms[stage] =
-          StageTime{value_or(timing, "median", 0.0), value_or(timing, "p95", 0.0)};
+      TimingSummary& read = row.stage_ms[stage];
+      read.count = value_or<std::size_t>(timing, "count", 0);
+      read.mean = value_or(timing, "mean", 0.0);
+      read.median = value_or(timing, "median", 0.0);
+      read.p95 = value_or(timing, "p95", 0.0);
+      read.max = value_or(timing, "max", 0.0);
     }
   }
   const json& scored = member(member(summary, "dynamics"), "ground_truth");
@@ -336,7 +340,11 @@ json bench_json(const std::vector<BenchRow>& rows) {
         row.dynamic_precision ? json(*row.dynamic_precision) : json(nullptr);
     json stages = json::object();
     for (const auto& [stage, timing] : row.stage_ms) {
-      stages[stage] = json{{"median", timing.median}, {"p95", timing.p95}};
+      stages[stage] = json{{"count", timing.count},
+                           {"mean", timing.mean},
+                           {"median", timing.median},
+                           {"p95", timing.p95},
+                           {"max", timing.max}};
     }
     entry["stage_ms"] = stages;
     list.push_back(entry);

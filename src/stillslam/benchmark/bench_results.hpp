@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "stillslam/benchmark/bench_jobs.hpp"
+#include "stillslam/system/run_statistics.hpp"
 
 namespace stillslam {
 
@@ -21,11 +22,6 @@ struct ErrorSummary {  // of one error series (metres, or degrees for rotation)
   double mean = 0.0;
   double median = 0.0;
   double std = 0.0;
-};
-
-struct StageTime {  // milliseconds per frame
-  double median = 0.0;
-  double p95 = 0.0;
 };
 
 struct BenchRow {
@@ -47,10 +43,10 @@ struct BenchRow {
   std::optional<ErrorSummary> rpe_translation;  // metres per rpe_delta
   std::optional<ErrorSummary> rpe_rotation;     // degrees per rpe_delta
   double rpe_delta = 0.0;
-  std::string rpe_unit;                       // "s" or "frames"
-  std::optional<double> dynamic_recall;       // sequences with ground-truth masks
-  std::optional<double> dynamic_precision;    // ditto
-  std::map<std::string, StageTime> stage_ms;  // stats.json's per-stage timings
+  std::string rpe_unit;                           // "s" or "frames"
+  std::optional<double> dynamic_recall;           // sequences with ground-truth masks
+  std::optional<double> dynamic_precision;        // ditto
+  std::map<std::string, TimingSummary> stage_ms;  // stats.json's per-stage timings (ms)
 };
 
 // Reads the folder `root`/`name` of one job. Without stats.json the row is incomplete and says

@@ -76,7 +76,7 @@ DeblurOutcome MotionDeblurrer::enhance(const cv::Mat& image, const cv::Mat& dept
   DeblurOutcome outcome;
   outcome.image = image;
   outcome.blur = measure_blur(image, settings_.blur_measure);
-  if (!velocity || outcome.blur.value() < settings_.blur_threshold) {
+  if (!settings_.enabled || !velocity || outcome.blur.value() < settings_.blur_threshold) {
     return outcome;
   }
   const double exposure_s = settings_.exposure_ms * 1e-3;

@@ -29,7 +29,8 @@ class MotionDeblurrer {
 
   // `image`: CV_8UC3 BGR or CV_8U grey of the camera's size; `depth_m`: CV_32F metres aligned
   // with it (<= 0 or non-finite where unknown), or empty; `velocity`: the camera's predicted
-  // motion per second (see motion_blur_kernel), nullopt before the tracker has one.
+  // motion per second (see motion_blur_kernel), nullopt before the tracker has one. With
+  // settings.enabled off the frame is only measured.
   [[nodiscard]] DeblurOutcome enhance(const cv::Mat& image, const cv::Mat& depth_m,
                                       const std::optional<Vector6d>& velocity) const;
 

@@ -29,13 +29,23 @@ struct KeypointRejection {
   bool dynamic_frame = false;
 };
 
+// What image enhancement saw and did before the frame's features were found.
+struct EnhancementReport {
+  double blur = 0.0;  // the blur measure, 0 sharp .. 1 flat (the worse direction)
+  double blur_horizontal = 0.0;
+  double blur_vertical = 0.0;
+  bool enhanced = false;   // the frame was deblurred
+  double kernel_px = 0.0;  // the longest predicted blur of its tiles (0 without a motion)
+};
+
 struct TrackingResult {
   TrackingState state = TrackingState::not_initialised;
   std::optional<SE3> pose;  // T_world_camera, when the tracker has one for this frame
   bool is_keyframe = false;
   int features = 0;  // features (or valid pixels) the tracker used
   std::vector<StageTime> stage_times;
-  std::optional<KeypointRejection> rejection;  // when the tracker rejects dynamic keypoints
+  std::optional<KeypointRejection> rejection;    // when the tracker rejects dynamic keypoints
+  std::optional<EnhancementReport> enhancement;  // when the tracker measures blur
 };
 
 class RgbdTracker {

@@ -12,6 +12,7 @@
 
 #include "stillslam/camera/pinhole_camera.hpp"
 #include "stillslam/dynamics/dynamics_settings.hpp"
+#include "stillslam/enhance/enhance_settings.hpp"
 #include "stillslam/features/orb_settings.hpp"
 #include "stillslam/semantics/class_policy.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
@@ -89,6 +90,7 @@ struct Settings {
   ClassPolicy class_policy = ClassPolicy::ypl();
   InstanceMaskSettings masks;
   DynamicsSettings dynamics;  // Dynamics.*
+  DeblurSettings enhance;     // Enhance.*: image enhancement before tracking
 
   std::filesystem::path source_file;  // empty when built from defaults
   // Primary names (see describe()) of the keys that the file or an override set; every other

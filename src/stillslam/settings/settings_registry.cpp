@@ -313,8 +313,10 @@ std::vector<SettingKey> make_keys() {
       "RgbdOdometry.maxPointsPartPercent",
       "percent of the image's pixels used as odometry points, 1..100", kPercent,
       [](auto& s) -> auto& { return s.rgbd_odometry.max_points_part_percent; }));
-  for (SettingKey& key : semantic_setting_keys()) {
-    keys.push_back(std::move(key));
+  for (auto* group : {&semantic_setting_keys, &enhance_setting_keys}) {
+    for (SettingKey& key : (*group)()) {
+      keys.push_back(std::move(key));
+    }
   }
   return keys;
 }

@@ -92,6 +92,13 @@ nlohmann::json RunStatistics::frames_json() const {
                             {"keyframe", frame.is_keyframe},
                             {"features", frame.features},
                             {"timings_ms", timings}};
+    if (frame.enhancement) {
+      entry["enhance"] = {{"blur", frame.enhancement->blur},
+                          {"blur_horizontal", frame.enhancement->blur_horizontal},
+                          {"blur_vertical", frame.enhancement->blur_vertical},
+                          {"enhanced", frame.enhancement->enhanced},
+                          {"kernel_px", frame.enhancement->kernel_px}};
+    }
     if (frame.rejected_keypoints) {
       entry["dynamics"] = {{"rejected_keypoints", *frame.rejected_keypoints},
                            {"regions", frame.regions},
@@ -144,6 +151,21 @@ nlohmann::json RunStatistics::dynamics_json() const {
   return summary;
 }
 
+nlohmann::json RunStatistics::enhancement_json() const {
+  std::vector<double> blur;
+  long enhanced = 0;
+  for (const auto& frame : frames_) {
+    if (frame.enhancement) {
+      blur.push_back(frame.enhancement->blur);
+      enhanced += frame.enhancement->enhanced ? 1 : 0;
+    }
+  }
+  if (blur.empty()) {
+    return nullptr;
+  }
+  return {{"frames_enhanced", enhanced}, {"blur", to_json(summarise(std::move(blur)))}};
+}
+
 nlohmann::json RunStatistics::summary_json() const {
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [stage, summary] : stage_summaries()) {
@@ -161,7 +183,8 @@ nlohmann::json RunStatistics::summary_json() const {
           {"wall_s", wall_seconds_},
           {"fps", fps},
           {"stage_ms", stages},
-          {"dynamics", dynamics_json()}};
+          {"dynamics", dynamics_json()},
+          {"enhance", enhancement_json()}};
 }
 
 }  // namespace stillslam

@@ -26,6 +26,7 @@ struct FrameRecord {
   int regions = 0;
   bool dynamic_frame = false;
   std::optional<KeypointConfusion> confusion;
+  std::optional<EnhancementReport> enhancement;  // blur and deblurring, when measured
 };
 
 struct TimingSummary {
@@ -58,6 +59,9 @@ class RunStatistics {
   [[nodiscard]] std::map<std::string, TimingSummary> stage_summaries() const;
 
   [[nodiscard]] nlohmann::json frames_json() const;
+  // Blur over the run (median, p95, ...) and how many frames were deblurred; null when the
+  // tracker measures no blur.
+  [[nodiscard]] nlohmann::json enhancement_json() const;
   // The skipped frames: index, timestamp, the bad file and what is wrong with it.
   [[nodiscard]] nlohmann::json skipped_json() const;
   [[nodiscard]] nlohmann::json summary_json() const;

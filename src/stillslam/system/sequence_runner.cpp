@@ -61,6 +61,7 @@ RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& 
       record.stage_times.push_back(std::move(stage_time));
     }
     record.stage_times.push_back({"track_total", track_ms});
+    record.enhancement = result.enhancement;
     if (result.rejection) {
       record.rejected_keypoints = static_cast<int>(result.rejection->rejected.size());
       record.regions = result.rejection->regions;

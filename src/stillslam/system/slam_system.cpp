@@ -1,5 +1,8 @@
 #include "stillslam/system/slam_system.hpp"
 
+#include <opencv2/imgproc.hpp>
+
+#include "stillslam/enhance/motion_deblur.hpp"
 #include "stillslam/loop/loop_closer.hpp"
 #include "stillslam/mapping/global_bundle_adjustment.hpp"
 #include "stillslam/mapping/local_mapper.hpp"
@@ -48,6 +51,7 @@ class SlamSystem::Impl {
         database_(vocabulary_->word_count()),
         frame_builder_(rig, settings_.orb, settings_.tracking.depth),
         depth_registration_(make_depth_registration(*rig)),
+        deblurrer_(rig->camera, settings_.enhance),
         rejection_(settings_.rejection, rig->camera,
                    make_detection_provider(std::move(detector), settings_)),
         mapper_(map_, database_, settings_.mapping),
@@ -79,6 +83,8 @@ class SlamSystem::Impl {
       result.stage_times.push_back({"registration", clock.elapsed_ms()});
       clock.restart();
     }
+    enhance(image, result);
+    clock.restart();
     // The detection thread (real-time mode) starts on the frame while its features are found.
     rejection_.submit(image);
     OrbImageCache orb_cache;  // the second extraction (around moving objects) reuses the first's
@@ -128,6 +134,25 @@ class SlamSystem::Impl {
       result.pose = outcome.pose_cw->inverse();
     }
     return result;
+  }
+
+  // Image enhancement, before the detector and the feature extractor see the frame: its blur
+  // measured, and deblurred by the predicted camera motion when it needs it (enhance/). The
+  // caller's images (drawn in --draw-dynamics pictures) stay as they were.
+  void enhance(RgbdFrame& image, TrackingResult& result) const {
+    Stopwatch clock;
+    const DeblurOutcome outcome =
+        deblurrer_.enhance(image.colour, image.depth, tracker_->predicted_velocity());
+    if (outcome.enhanced) {
+      image.colour = outcome.image;
+      cv::Mat grey;
+      cv::cvtColor(image.colour, grey, cv::COLOR_BGR2GRAY);
+      image.grey = grey;
+    }
+    result.enhancement =
+        EnhancementReport{outcome.blur.value(), outcome.blur.horizontal, outcome.blur.vertical,
+                          outcome.enhanced, outcome.longest_kernel_px};
+    result.stage_times.push_back({"enhance", clock.elapsed_ms()});
   }
 
   void shutdown() {
@@ -203,6 +228,7 @@ class SlamSystem::Impl {
   KeyframeDatabase database_;
   FrameBuilder frame_builder_;
   std::optional<DepthRegistration> depth_registration_;
+  MotionDeblurrer deblurrer_;
   DynamicRejection rejection_;
   LocalMapper mapper_;
   LoopCloser loop_closer_;

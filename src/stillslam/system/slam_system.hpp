@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "stillslam/dynamics/dynamic_rejection.hpp"
+#include "stillslam/enhance/enhance_settings.hpp"
 #include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/loop/keyframe_database.hpp"
 #include "stillslam/loop/loop_settings.hpp"
@@ -22,6 +23,7 @@ struct SlamSettings {
   MappingSettings mapping;
   LoopSettings loop;
   DynamicRejectionSettings rejection;
+  DeblurSettings enhance;
   bool deterministic = false;
 };
 

@@ -61,6 +61,7 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       slam.loop.enabled = settings.run.loop_closing;
       slam.mapping.final_global_ba = settings.run.final_bundle_adjustment;
       slam.rejection = rejection_settings(settings);
+      slam.enhance = settings.enhance;
       // A keyframe at least once a second when mapping idles (ORB-SLAM2: max frames = fps).
       slam.tracking.keyframes.max_frames = static_cast<int>(std::lround(settings.camera.fps));
       slam.tracking.max_frame_gap_s = settings.run.max_frame_gap_s;

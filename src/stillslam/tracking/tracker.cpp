@@ -123,6 +123,13 @@ std::optional<SE3> Tracker::predicted_pose() const {
   return *velocity_ * *last_frame_->pose();
 }
 
+std::optional<Vector6d> Tracker::predicted_velocity() const {
+  if (!predicted_pose() || !(velocity_interval_s_ > 0.0)) {
+    return std::nullopt;
+  }
+  return velocity_->log() / velocity_interval_s_;
+}
+
 bool Tracker::track_with_motion_model(Frame& frame) {
   refresh_last_frame();
   frame.set_pose(*velocity_ * *last_frame_->pose());
@@ -254,6 +261,7 @@ TrackingOutcome Tracker::track(Frame frame) {
     // The motion model needs two consecutive tracked frames (not the frame before a loss).
     if (previous_tracked && last_frame_ && last_frame_->pose()) {
       velocity_ = *frame.pose() * last_frame_->pose()->inverse();
+      velocity_interval_s_ = frame.timestamp() - last_frame_->timestamp();
     } else {
       velocity_.reset();
     }

@@ -61,6 +61,9 @@ class Tracker {
   // The next frame's T_camera_world by the constant-velocity motion model, when it has one
   // (tracking ok after two consecutive tracked frames).
   [[nodiscard]] std::optional<SE3> predicted_pose() const;
+  // The same model per second: the twist xi with T_camera(t)_camera(0) = exp(t xi), for what
+  // needs the motion within a frame (the blur over its exposure); nullopt as predicted_pose().
+  [[nodiscard]] std::optional<Vector6d> predicted_velocity() const;
   [[nodiscard]] const std::vector<FramePoseRecord>& frame_records() const { return records_; }
 
  private:
@@ -86,7 +89,8 @@ class Tracker {
 
   TrackingState state_ = TrackingState::not_initialised;
   std::optional<Frame> last_frame_;
-  std::optional<SE3> velocity_;  // T_current_last of the last successful step
+  std::optional<SE3> velocity_;       // T_current_last of the last successful step
+  double velocity_interval_s_ = 0.0;  // the time that step took
   KeyFrame* reference_keyframe_ = nullptr;
   KeyFrame* last_keyframe_ = nullptr;
   std::uint64_t last_keyframe_frame_ = 0;
