@@ -15,14 +15,10 @@ namespace {
 TEST(EnhanceInTheRun, SharpFramesAreMeasuredAndLeftAlone) {
   const TempDir dir;
   const auto room = dir / "room";
-  const auto synth = run_command(cli() + " synth --quiet --scenario static --frames 40 --seed 5 " +
-                                 "--out " + quoted(room.string()));
+  const auto synth = synth_static_room(room, 40, 5);
   ASSERT_EQ(synth.exit_code, 0) << synth.output;
-  // Nothing moves in the synthetic room: no detector (and so no model files) needed.
   const auto run = [&](const std::string& name, const std::string& enhance) {
-    return run_command(cli() + " run --deterministic --set Dynamics.strategy=none --set " +
-                       "Enhance.enabled=" + enhance + " --dataset " + quoted(room.string()) +
-                       " --out " + quoted((dir / name).string()));
+    return run_without_detector(room, dir / name, "--set Enhance.enabled=" + enhance);
   };
   const auto off = run("off", "0");
   ASSERT_EQ(off.exit_code, 0) << off.output;

@@ -32,4 +32,19 @@ inline void write_text(const std::filesystem::path& file, const std::string& tex
   out << text;
 }
 
+// Renders a short static synthetic room (nothing moves in it) into `out`.
+inline CommandResult synth_static_room(const std::filesystem::path& out, int frames, int seed) {
+  return run_command(cli() + " synth --quiet --scenario static --frames " + std::to_string(frames) +
+                     " --seed " + std::to_string(seed) + " --out " + quoted(out.string()));
+}
+
+// `stillslam run` in deterministic mode without the detector (Dynamics.strategy=none), for
+// sequences where nothing moves; `extra` adds options.
+inline CommandResult run_without_detector(const std::filesystem::path& dataset,
+                                          const std::filesystem::path& out,
+                                          const std::string& extra = "") {
+  return run_command(cli() + " run --deterministic --set Dynamics.strategy=none --dataset " +
+                     quoted(dataset.string()) + " --out " + quoted(out.string()) + " " + extra);
+}
+
 }  // namespace stillslam::test
