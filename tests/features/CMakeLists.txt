@@ -8,5 +8,6 @@ stillslam_add_test(features_tests unit
   orb_extractor_test.cpp
   orb_matcher_test.cpp
   quadtree_distribution_test.cpp
-  scale_pyramid_test.cpp)
+  scale_pyramid_test.cpp
+  stereo_matcher_test.cpp)
 

@@ -1,1 +1,1 @@
-target_sources(stillslam PRIVATE depth_registration.cpp pinhole_camera.cpp)
+target_sources(stillslam PRIVATE depth_registration.cpp pinhole_camera.cpp stereo_rectification.cpp)

@@ -8,7 +8,8 @@ target_sources(stillslam PRIVATE
   orb_extractor.cpp
   orb_matcher.cpp
   quadtree_distribution.cpp
-  scale_pyramid.cpp)
+  scale_pyramid.cpp
+  stereo_matcher.cpp)
 
 # Hamming distances are popcounts; without the instruction GCC calls a slow library routine.
 # Every x86-64 CPU since 2008 has POPCNT (x86-64-v2), so we enable it for the matcher only.
