@@ -100,7 +100,7 @@ TEST(OrbSlamSettingsFiles, Orbslam3Tum1UsesCamera1KeysAndMetricBaseline) {
   EXPECT_TRUE(s.keys_given.contains("Camera.fx"));
 }
 
-TEST(OrbSlamSettingsFiles, Orbslam3EurocReadsFirstCameraAndIgnoresStereoAndImu) {
+TEST(OrbSlamSettingsFiles, Orbslam3EurocReadsFirstCameraAndIgnoresImu) {
   const auto loaded = load_settings(settings_fixture("orbslam3_euroc.yaml"));
   EXPECT_THAT(loaded.warnings, ::testing::IsEmpty());
   const Settings& s = loaded.settings;
@@ -270,6 +270,78 @@ TEST(SettingsDescribe, KeysAreDocumentedWithTheirOrbSlam3Spelling) {
   EXPECT_THAT(help.at("RgbdOdometry.minDepth"), HasSubstr("(m)"));
   for (const auto& [key, line] : help) {
     EXPECT_FALSE(line.empty()) << key;
+  }
+}
+
+}  // namespace
+}  // namespace stillslam
+
+namespace stillslam {
+namespace {
+
+TEST(StereoSettings, Orbslam3EurocGivesTheSecondCameraAndTheTransform) {
+  const Settings s = load_settings(test::settings_fixture("orbslam3_euroc.yaml")).settings;
+  const RightCameraSettings& right = s.stereo.right_camera;
+  EXPECT_TRUE(right.given());
+  EXPECT_DOUBLE_EQ(right.fx, 457.587);
+  EXPECT_DOUBLE_EQ(right.cy, 255.238);
+  EXPECT_DOUBLE_EQ(right.k1, -0.28368365);
+  EXPECT_DOUBLE_EQ(right.p2, -3.55590700e-05);
+  EXPECT_TRUE(s.keys_given.contains("Stereo.T_c1_c2"));
+  ASSERT_EQ(s.stereo.left_from_right.size(), 16U);
+  // EuRoC's cam1 is 11 cm to the right of cam0; the last row is 0 0 0 1.
+  EXPECT_NEAR(s.stereo.left_from_right[3], 0.110, 0.001);
+  EXPECT_DOUBLE_EQ(s.stereo.left_from_right[15], 1.0);
+  EXPECT_EQ(s.stereo.calibration, StereoCalibrationSource::automatic);
+}
+
+TEST(StereoSettings, CalibrationSourceDepthLimitsAndTransformOverride) {
+  Settings s = load_settings(test::settings_fixture("orbslam2_tum1.yaml")).settings;
+  apply_overrides(s, {"Stereo.calibration=dataset", "Stereo.minDepth=0.3", "Stereo.maxDepth=20",
+                      "Stereo.T_c1_c2=1,0,0,0.2,0,1,0,0,0,0,1,0,0,0,0,1"});
+  EXPECT_EQ(s.stereo.calibration, StereoCalibrationSource::dataset);
+  EXPECT_DOUBLE_EQ(s.stereo.matcher.min_depth, 0.3);
+  EXPECT_DOUBLE_EQ(s.stereo.matcher.max_depth, 20.0);
+  EXPECT_DOUBLE_EQ(s.stereo.left_from_right[3], 0.2);
+  EXPECT_EQ(describe(s).at("Stereo.T_c1_c2"), "1,0,0,0.2,0,1,0,0,0,0,1,0,0,0,0,1");
+}
+
+TEST(StereoSettings, BrokenStereoValuesNameTheKey) {
+  const Settings original = load_settings(test::settings_fixture("orbslam2_tum1.yaml")).settings;
+  Settings s = original;
+  const auto message = [&](const std::string& override_text) {
+    try {
+      apply_overrides(s, {override_text});
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(message("Stereo.calibration=sensor"), HasSubstr("auto, dataset or settings"));
+  EXPECT_THAT(message("Stereo.T_c1_c2=1,0,0"), HasSubstr("must hold 16 numbers"));
+  EXPECT_THAT(message("Stereo.T_c1_c2=2,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1"),
+              HasSubstr("not a rigid transform"));
+  EXPECT_THAT(message("Stereo.T_c1_c2=1,0,0,nan,0,1,0,0,0,0,1,0,0,0,0,1"),
+              HasSubstr("Stereo.T_c1_c2"));
+  EXPECT_THAT(message("Stereo.maxDepth=-1"), HasSubstr("Stereo.maxDepth"));
+  s = original;
+  EXPECT_THAT(message("Stereo.minDepth=5"), HasSubstr("no error"));
+  EXPECT_THAT(message("Stereo.maxDepth=2"), HasSubstr("must be above 'Stereo.minDepth'"));
+}
+
+TEST(StereoSettings, AMatrixOfTheWrongShapeInAFileIsAnError) {
+  test::TempDir dir;
+  const auto file =
+      test::write_text(dir, "shape.yaml",
+                       test::minimal_settings_text() +
+                           "Stereo.T_c1_c2: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: f\n"
+                           "  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n");
+  try {
+    (void)load_settings(file);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::AllOf(HasSubstr("shape.yaml"), HasSubstr("Stereo.T_c1_c2"),
+                                           HasSubstr("4 x 4"), HasSubstr("3 x 3")));
   }
 }
 

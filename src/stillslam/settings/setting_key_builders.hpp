@@ -87,5 +87,7 @@ inline constexpr Rule<double> kUnitInterval{[](double x) { return x >= 0.0 && x 
 
 // The Semantics.* and Dynamics.* keys (semantic_setting_keys.cpp).
 std::vector<SettingKey> semantic_setting_keys();
+// The Stereo.* and Camera2.* keys (stereo_setting_keys.cpp).
+std::vector<SettingKey> stereo_setting_keys();
 
 }  // namespace stillslam

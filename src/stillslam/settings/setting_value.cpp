@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -93,6 +94,40 @@ std::string SettingValue::as_string() const {
   throw SettingValueProblem("must be a string, got " + description());
 }
 
+std::vector<double> SettingValue::as_matrix(int wanted_rows, int wanted_cols) const {
+  const auto count = static_cast<std::size_t>(wanted_rows * wanted_cols);
+  std::vector<double> values;
+  if (from_command_line) {
+    std::string_view rest = text;
+    while (!rest.empty()) {
+      const std::size_t comma = rest.find(',');
+      double number = 0.0;
+      if (!parse_whole(rest.substr(0, comma), number)) {
+        throw SettingValueProblem(
+            fmt::format("must be {} comma-separated numbers, got '{}'", count, text));
+      }
+      values.push_back(number);
+      rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+    }
+  } else if (kind == Kind::mapping && rows == wanted_rows && cols == wanted_cols) {
+    values = numbers;
+  } else {
+    throw SettingValueProblem(
+        fmt::format("must be a {} x {} !!opencv-matrix, got {}", wanted_rows, wanted_cols,
+                    kind == Kind::mapping && rows > 0 ? fmt::format("a {} x {} matrix", rows, cols)
+                                                      : description()));
+  }
+  if (values.size() != count) {
+    throw SettingValueProblem(fmt::format("must hold {} numbers, got {}", count, values.size()));
+  }
+  for (const double value : values) {
+    if (!std::isfinite(value)) {
+      throw SettingValueProblem(fmt::format("must hold finite numbers, got {}", value));
+    }
+  }
+  return values;
+}
+
 SettingValue setting_value_from_node(const cv::FileNode& node) {
   SettingValue value;
   if (node.isInt()) {
@@ -108,6 +143,16 @@ SettingValue setting_value_from_node(const cv::FileNode& node) {
     value.kind = SettingValue::Kind::sequence;
   } else if (node.isMap()) {
     value.kind = SettingValue::Kind::mapping;
+    const cv::FileNode data = node["data"];
+    if (node["rows"].isInt() && node["cols"].isInt() && data.isSeq()) {
+      value.rows = static_cast<int>(node["rows"]);
+      value.cols = static_cast<int>(node["cols"]);
+      for (const auto& element : data) {
+        value.numbers.push_back(element.isReal() || element.isInt()
+                                    ? static_cast<double>(element)
+                                    : std::numeric_limits<double>::quiet_NaN());
+      }
+    }
   }
   return value;
 }

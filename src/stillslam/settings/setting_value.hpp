@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <opencv2/core/persistence.hpp>
 
@@ -23,6 +24,10 @@ struct SettingValue {
   std::int64_t integer = 0;
   double real = 0.0;
   std::string text;  // the string value; for an override the text as typed
+  // An !!opencv-matrix mapping's rows, cols and data (row-major); empty for any other mapping.
+  int rows = 0;
+  int cols = 0;
+  std::vector<double> numbers;
   bool from_command_line = false;
 
   // "the integer 5", "the number 1.5", "the string 'abc'", "a sequence", ... for messages.
@@ -35,6 +40,9 @@ struct SettingValue {
   [[nodiscard]] std::int64_t as_integer() const;  // an integer; a real is rejected as in ORB-SLAM3
   [[nodiscard]] bool as_flag() const;             // the integer 0 or 1 (Camera.RGB)
   [[nodiscard]] std::string as_string() const;    // a string (any typed text for an override)
+  // A rows x cols !!opencv-matrix of finite numbers, row-major; on the command line the same
+  // numbers separated by commas.
+  [[nodiscard]] std::vector<double> as_matrix(int rows, int cols) const;
 };
 
 SettingValue setting_value_from_node(const cv::FileNode& node);

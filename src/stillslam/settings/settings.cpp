@@ -137,6 +137,11 @@ void validate_together(const Settings& s, const std::string& where) {
                     "asks for depth-to-colour registration",
                     where, s.depth.depth_camera.fx));
   }
+  if (s.stereo.matcher.max_depth > 0.0 &&
+      s.stereo.matcher.max_depth <= s.stereo.matcher.min_depth) {
+    throw Error(fmt::format("{}: key 'Stereo.maxDepth' = {} must be above 'Stereo.minDepth' = {}",
+                            where, s.stereo.matcher.max_depth, s.stereo.matcher.min_depth));
+  }
   if (s.rgbd_odometry.max_depth <= s.rgbd_odometry.min_depth) {
     throw Error(
         fmt::format("{}: key 'RgbdOdometry.maxDepth' = {} must be above "

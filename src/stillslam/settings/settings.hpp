@@ -13,6 +13,7 @@
 #include "stillslam/camera/pinhole_camera.hpp"
 #include "stillslam/dynamics/dynamics_settings.hpp"
 #include "stillslam/features/orb_settings.hpp"
+#include "stillslam/features/stereo_matcher.hpp"
 #include "stillslam/semantics/class_policy.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/semantics/object_detector.hpp"
@@ -52,6 +53,31 @@ struct DepthSettings {
   DepthCameraSettings depth_camera;
 };
 
+// Where a stereo run takes its calibration from (Stereo.calibration).
+enum class StereoCalibrationSource {
+  automatic,  // "auto": the settings when they give Camera2.* or Camera.type "Rectified",
+              // else the dataset's own files (EuRoC's mav0/cam0,cam1/sensor.yaml)
+  dataset,    // "dataset": the EuRoC sensor.yaml files, rectified with OpenCV
+  settings,   // "settings": Camera2.* + Stereo.T_c1_c2 rectified with OpenCV, or without
+              // Camera2.* a pair rectified already with Camera.* and Camera.bf (ORB-SLAM2)
+};
+
+// The right camera of ORB-SLAM3's stereo files (Camera2.*); fx = 0 when the file has none.
+struct RightCameraSettings {
+  double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;
+  double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0, k3 = 0.0;
+
+  [[nodiscard]] bool given() const { return fx > 0.0; }
+};
+
+struct StereoSettings {
+  StereoCalibrationSource calibration = StereoCalibrationSource::automatic;
+  RightCameraSettings right_camera;
+  // Stereo.T_c1_c2, row-major 4x4: maps points from the right camera into the left one.
+  std::vector<double> left_from_right = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  StereoMatcherSettings matcher;  // Stereo.minDepth, Stereo.maxDepth
+};
+
 // Which tracker drives `stillslam run`.
 // slam: the ORB-SLAM-class system; rgbd_odometry: the dense odometry baseline.
 enum class TrackerKind { slam, rgbd_odometry };
@@ -81,6 +107,7 @@ struct RunSettings {
 struct Settings {
   CameraSettings camera;
   DepthSettings depth;
+  StereoSettings stereo;
   OrbExtractorSettings orb;
   RgbdOdometrySettings rgbd_odometry;
   RunSettings run;

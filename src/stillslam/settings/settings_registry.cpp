@@ -313,6 +313,9 @@ std::vector<SettingKey> make_keys() {
       "RgbdOdometry.maxPointsPartPercent",
       "percent of the image's pixels used as odometry points, 1..100", kPercent,
       [](auto& s) -> auto& { return s.rgbd_odometry.max_points_part_percent; }));
+  for (SettingKey& key : stereo_setting_keys()) {
+    keys.push_back(std::move(key));
+  }
   for (SettingKey& key : semantic_setting_keys()) {
     keys.push_back(std::move(key));
   }
@@ -327,13 +330,11 @@ constexpr std::array kIgnoredKeys = {
     "Viewer.KeyFrameSize", "Viewer.KeyFrameLineWidth", "Viewer.GraphLineWidth", "Viewer.PointSize",
     "Viewer.CameraSize", "Viewer.CameraLineWidth", "Viewer.ViewpointX", "Viewer.ViewpointY",
     "Viewer.ViewpointZ", "Viewer.ViewpointF", "Viewer.imageViewScale",
-    // Second camera and stereo rectification (stillslam runs RGB-D).
+    // Fisheye cameras and ORB-SLAM2's precomputed rectification (stillslam rectifies itself).
     "Camera.bFishEye", "Camera1.k4", "Camera1.overlappingBegin", "Camera1.overlappingEnd",
-    "Camera2.fx", "Camera2.fy", "Camera2.cx", "Camera2.cy", "Camera2.k1", "Camera2.k2",
-    "Camera2.p1", "Camera2.p2", "Camera2.k3", "Camera2.k4", "Camera2.overlappingBegin",
-    "Camera2.overlappingEnd", "Stereo.T_c1_c2", "LEFT.height", "LEFT.width", "LEFT.D", "LEFT.K",
-    "LEFT.R", "LEFT.Rf", "LEFT.P", "RIGHT.height", "RIGHT.width", "RIGHT.D", "RIGHT.K", "RIGHT.R",
-    "RIGHT.P",
+    "Camera2.k4", "Camera2.overlappingBegin", "Camera2.overlappingEnd", "Camera2.width",
+    "Camera2.height", "LEFT.height", "LEFT.width", "LEFT.D", "LEFT.K", "LEFT.R", "LEFT.Rf",
+    "LEFT.P", "RIGHT.height", "RIGHT.width", "RIGHT.D", "RIGHT.K", "RIGHT.R", "RIGHT.P",
     // Inertial sensor (ORB-SLAM3's visual-inertial modes).
     "IMU.NoiseGyro", "IMU.NoiseAcc", "IMU.GyroWalk", "IMU.AccWalk", "IMU.Frequency", "IMU.T_b_c1",
     "IMU.InsertKFsWhenLost", "IMU.fastInit", "Tbc",
