@@ -94,7 +94,7 @@ void prepare(Fixture& fixture) {
   }
   fixture.settings = load_settings(root / "orbslam_settings.yaml").settings;
   fixture.settings.detector.models_dir = shared_dir() / "models";
-  fixture.rig = make_rgbd_rig(fixture.settings);
+  fixture.rig = make_camera_rig(fixture.settings, SensorKind::rgbd);
   fixture.builder = std::make_unique<FrameBuilder>(fixture.rig, fixture.settings.orb);
   const RgbdDataset dataset = RgbdDataset::open_tum(root);
   RgbdImageExpectations expect;

@@ -59,7 +59,7 @@ Row run_one(const fs::path& dataset_dir, const std::string& tracker_name, bool d
   RunOptions options;
   options.prefetch_frames = static_cast<std::size_t>(settings.run.prefetch_frames);
   options.ground_truth_masks = GroundTruthMasks::find(dataset_dir);
-  const RunOutput output = run_sequence(dataset, expect, *tracker, options);
+  const RunOutput output = run_sequence(TumFrameSequence(dataset, expect), *tracker, options);
 
   Row row;
   row.sequence = dataset_dir.filename().string();

@@ -55,7 +55,7 @@ void execute(const ConsistencyArguments& args) {
   const RgbdImageExpectations expect{
       settings.camera.camera.width(), settings.camera.camera.height(),
       settings.depth.depth_map_factor, settings.camera.colour_order_rgb};
-  const auto rig = make_rgbd_rig(settings);
+  const auto rig = make_camera_rig(settings, SensorKind::rgbd);
 
   ConsistencyOptions ground_truth_options;
   if (args.ground_truth_camera == "depth") {

@@ -25,7 +25,8 @@ std::filesystem::path resolve_settings_file(const std::filesystem::path& dataset
 
 DatasetSettings load_dataset_settings(const std::filesystem::path& dataset,
                                       const std::filesystem::path& given,
-                                      const std::vector<std::string>& overrides) {
+                                      const std::vector<std::string>& overrides,
+                                      SensorKind sensor) {
   DatasetSettings result;
   result.file = resolve_settings_file(dataset, given);
   SettingsLoadResult loaded = load_settings(result.file);
@@ -34,7 +35,9 @@ DatasetSettings load_dataset_settings(const std::filesystem::path& dataset,
   }
   result.settings = std::move(loaded.settings);
   // An RGB-D run without its depth factor would silently read depth at the wrong scale.
-  require_keys(result.settings, {"DepthMapFactor"});
+  if (sensor == SensorKind::rgbd) {
+    require_keys(result.settings, {"DepthMapFactor"});
+  }
   apply_overrides(result.settings, overrides);
   return result;
 }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "stillslam/map/camera_rig.hpp"
 #include "stillslam/settings/settings.hpp"
 
 namespace stillslam::cli {
@@ -15,9 +16,10 @@ struct DatasetSettings {
 };
 
 // Throws stillslam::Error naming the dataset when neither file exists, and (from the settings)
-// for a bad file, a bad override or a missing DepthMapFactor.
+// for a bad file, a bad override or (RGB-D) a missing DepthMapFactor.
 DatasetSettings load_dataset_settings(const std::filesystem::path& dataset,
                                       const std::filesystem::path& given,
-                                      const std::vector<std::string>& overrides);
+                                      const std::vector<std::string>& overrides,
+                                      SensorKind sensor = SensorKind::rgbd);
 
 }  // namespace stillslam::cli

@@ -9,7 +9,9 @@
 #include "dataset_settings.hpp"
 #include "stillslam/settings/settings.hpp"
 #include "stillslam/system/progress_display.hpp"
+#include "stillslam/system/run_dataset.hpp"
 #include "stillslam/system/run_outputs.hpp"
+#include "stillslam/system/stereo_setup.hpp"
 #include "stillslam/system/tracker_factory.hpp"
 #include "stillslam/util/termination_signals.hpp"
 
@@ -24,6 +26,7 @@ struct RunArguments {
   std::size_t max_frames = 0;
   double playback_rate = 0.0;
   std::string tracker;
+  std::string mode = "auto";
   std::vector<std::string> overrides;
   std::filesystem::path draw_dynamics;
   BadFramePolicy bad_frames = BadFramePolicy::skip;
@@ -36,19 +39,18 @@ void execute(const RunArguments& args) {
   if (!args.tracker.empty()) {
     overrides.push_back("Run.tracker=" + args.tracker);
   }
-  DatasetSettings loaded = load_dataset_settings(args.dataset, args.settings, overrides);
+  const SensorKind sensor =
+      args.mode == "auto" ? sensor_of_folder(args.dataset) : *sensor_from_string(args.mode);
+  require_folder_gives(args.dataset, sensor);  // first: what settings are needed depends on it
+  DatasetSettings loaded = load_dataset_settings(args.dataset, args.settings, overrides, sensor);
   const auto& settings_file = loaded.file;
   Settings& settings = loaded.settings;
-
-  const RgbdDataset dataset =
-      RgbdDataset::open_tum(args.dataset, settings.run.association_max_difference);
-  const RgbdImageExpectations expect{
-      settings.camera.camera.width(), settings.camera.camera.height(),
-      settings.depth.depth_map_factor, settings.camera.colour_order_rgb};
+  const auto dataset = open_run_dataset(args.dataset, sensor, settings);
   prepare_output_folder(args.out);
 
-  auto tracker = make_tracker(settings, args.deterministic,
-                              resolve_vocabulary_file(settings, STILLSLAM_DEFAULT_VOCABULARY));
+  auto tracker =
+      make_tracker(settings, args.deterministic,
+                   resolve_vocabulary_file(settings, STILLSLAM_DEFAULT_VOCABULARY), sensor);
   RunOptions options;
   if (args.max_frames > 0) {
     options.max_frames = args.max_frames;
@@ -71,20 +73,26 @@ void execute(const RunArguments& args) {
   {
     ProgressDisplay progress;
     output = run_sequence(
-        dataset, expect, *tracker, options,
+        *dataset->frames, *tracker, options,
         [&progress](std::size_t done, std::size_t total) { progress.update(done, total); });
   }
 
+  if (dataset->rectification) {
+    // The ground truth is the original left camera's; tracking ran in the rectified one.
+    output.trajectory = in_left_camera(std::move(output.trajectory), *dataset->rectification);
+    output.keyframes = in_left_camera(std::move(output.keyframes), *dataset->rectification);
+  }
   RunDescription description;
   description.dataset = std::filesystem::absolute(args.dataset);
   description.settings_file = std::filesystem::absolute(settings_file);
   description.tracker = tracker->name();
+  description.sensor = std::string(to_string(sensor));
   description.deterministic = args.deterministic;
   description.playback_rate = options.playback_rate;
   for (const auto& [key, value] : describe(settings)) {
     description.settings[key] = value;
   }
-  const auto metrics = write_run_outputs(args.out, output, description, dataset.ground_truth());
+  const auto metrics = write_run_outputs(args.out, output, description, dataset->ground_truth);
   std::cout << summary_line(output, metrics) << '\n';
   if (const int signal = signals.received(); signal != 0) {
     std::cout << "interrupted: the files hold the " << output.statistics.frames().size()
@@ -98,9 +106,10 @@ void execute(const RunArguments& args) {
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* run = app.add_subcommand("run",
-                                     "Track an RGB-D sequence (TUM layout) and write its "
-                                     "trajectory, keyframes, stats and metrics");
-  run->add_option("--dataset", args->dataset, "TUM-layout folder (rgb.txt, depth.txt, ...)")
+                                     "Track an RGB-D (TUM layout) or stereo (EuRoC) sequence and "
+                                     "write its trajectory, keyframes, stats and metrics");
+  run->add_option("--dataset", args->dataset,
+                  "TUM-layout folder (rgb.txt, depth.txt, ...) or EuRoC folder (mav0/cam0, cam1)")
       ->required()
       ->check(CLI::ExistingDirectory);
   run->add_option("--settings", args->settings,
@@ -117,6 +126,10 @@ void add_run_command(CLI::App& app) {
           ->check(CLI::PositiveNumber);
   run->add_option("--tracker", args->tracker,
                   "slam (default) or rgbd-odometry (the dense odometry baseline)");
+  run->add_option("--mode", args->mode,
+                  "sensor: auto (default: stereo for a EuRoC folder, rgbd otherwise), rgbd, "
+                  "stereo, or mono (not implemented yet)")
+      ->check(CLI::IsMember({"auto", "rgbd", "stereo", "mono"}));
   run->add_option("--set", args->overrides,
                   "override a settings key, e.g. --set ORBextractor.nFeatures=1500");
   run->add_option("--draw-dynamics", args->draw_dynamics,

@@ -16,6 +16,7 @@ namespace {
 struct SynthOptions {
   std::string out;
   std::string scenario = "dynamic";
+  std::string layout = "tum";
   int width = 0;
   int height = 0;
   bool quiet = false;
@@ -25,6 +26,7 @@ struct SynthOptions {
 void run_synth(const SynthOptions& options) {
   synth::SynthSettings settings = options.settings;
   settings.scenario = synth::parse_scenario(options.scenario);
+  settings.layout = synth::parse_layout(options.layout);
   if (options.width > 0 || options.height > 0) {
     settings = settings.with_image_size(options.width > 0 ? options.width : settings.width,
                                         options.height > 0 ? options.height : settings.height);
@@ -42,13 +44,18 @@ void run_synth(const SynthOptions& options) {
       synth::write_synthetic_dataset(settings, options.out, progress);
   std::cout << fmt::format(
       "wrote {} frames ({}x{}, {} Hz, scenario {}, seed {}{}) to {}\n"
-      "  rgb/ depth/ masks/ rgb.txt depth.txt masks.txt associations.txt groundtruth.txt "
-      "orbslam_settings.yaml synth.json\n"
+      "  {}\n"
       "  frames showing moving objects: {}\n"
       "  took {:.2f} s (scene and textures {:.2f} s, frames {:.2f} s)\n",
       summary.frames, settings.width, settings.height, settings.fps,
       synth::to_string(settings.scenario), settings.seed,
       settings.depth_noise.enabled ? ", depth noise" : "", summary.directory.string(),
+      settings.layout == synth::SynthLayout::euroc
+          ? "mav0/cam0 mav0/cam1 (data/, data.csv, sensor.yaml) "
+            "mav0/state_groundtruth_estimate0/data.csv masks/ masks.txt orbslam_settings.yaml "
+            "synth.json"
+          : "rgb/ depth/ masks/ rgb.txt depth.txt masks.txt associations.txt groundtruth.txt "
+            "orbslam_settings.yaml synth.json",
       summary.frames_with_moving_pixels, summary.total_seconds, summary.scene_seconds,
       summary.frames_seconds);
 }
@@ -76,6 +83,17 @@ void add_synth_command(CLI::App& app) {
       ->add_option("--loop-revisit", options->settings.loop_revisit,
                    "loop: fraction of a revolution retraced after the start (0..1)")
       ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  command
+      ->add_option("--layout", options->layout,
+                   "tum (RGB-D: colour, depth) or euroc (a rectified grey stereo pair in "
+                   "EuRoC's mav0/cam0, cam1 layout)")
+      ->check(CLI::IsMember({"tum", "euroc"}))
+      ->capture_default_str();
+  command
+      ->add_option("--baseline", options->settings.stereo_baseline,
+                   "euroc: the stereo baseline (m)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->add_option("--width", options->width, "Image width (intrinsics scale with it)");
   command->add_option("--height", options->height, "Image height (intrinsics scale with it)");

@@ -106,7 +106,7 @@ TEST(FramePairConsistency, TheExactGroundTruthLandsOnTheMatchesAndALongerPathDoe
   const RgbdImageExpectations expect{settings.camera.camera.width(),
                                      settings.camera.camera.height(),
                                      settings.depth.depth_map_factor, true};
-  const auto rig = make_rgbd_rig(settings);
+  const auto rig = make_camera_rig(settings, SensorKind::rgbd);
   const auto pairs = match_frame_pairs(dataset, expect, rig, settings.orb, {.gap = 10, .step = 4});
   ASSERT_EQ(pairs.size(), 4U);  // first frames 0, 4, 8, 12
   for (const auto& pair : pairs) {

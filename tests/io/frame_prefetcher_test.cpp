@@ -107,14 +107,15 @@ TEST(FramePrefetcher, WalksARealDatasetAndRejectsARangeOutsideIt) {
   const auto root = test::write_fake_tum(dir, test::three_fake_frames(), true);
   const auto dataset = RgbdDataset::open_tum(root);
   const RgbdImageExpectations expect{test::kFakeWidth, test::kFakeHeight, 5000.0, true};
-  FramePrefetcher prefetcher(dataset, expect, 1, 3, 2, BadFramePolicy::fail);
+  const TumFrameSequence sequence(dataset, expect);
+  FramePrefetcher prefetcher(sequence, 1, 3, 2, BadFramePolicy::fail);
   const auto first = prefetcher.next();
   ASSERT_TRUE(first.has_value());
   EXPECT_EQ(index_of(*first), 1U);
   EXPECT_EQ(std::get<RgbdFrame>(*first).colour.type(), CV_8UC3);
   EXPECT_EQ(index_of(*prefetcher.next()), 2U);
   EXPECT_FALSE(prefetcher.next().has_value());
-  EXPECT_THAT([&] { FramePrefetcher outside(dataset, expect, 0, 4, 2, BadFramePolicy::fail); },
+  EXPECT_THAT([&] { FramePrefetcher outside(sequence, 0, 4, 2, BadFramePolicy::fail); },
               ::testing::ThrowsMessage<Error>(HasSubstr("frame range [0, 4) is outside the 3")));
 }
 
@@ -127,10 +128,11 @@ class FramePrefetcherBadDepth : public ::testing::Test {
   RgbdDataset dataset =
       RgbdDataset::open_tum(test::write_fake_tum(dir, test::three_fake_frames(), true));
   RgbdImageExpectations expect{test::kFakeWidth, test::kFakeHeight, 5000.0, true};
+  TumFrameSequence sequence{dataset, expect};
 };
 
 TEST_F(FramePrefetcherBadDepth, ImageErrorSurfacesAtItsFrame) {
-  FramePrefetcher prefetcher(dataset, expect, 0, 3, 4, BadFramePolicy::fail);
+  FramePrefetcher prefetcher(sequence, 0, 3, 4, BadFramePolicy::fail);
   EXPECT_EQ(index_of(*prefetcher.next()), 0U);
   EXPECT_THAT([&] { (void)prefetcher.next(); },
               ::testing::ThrowsMessage<Error>(
@@ -138,7 +140,7 @@ TEST_F(FramePrefetcherBadDepth, ImageErrorSurfacesAtItsFrame) {
 }
 
 TEST_F(FramePrefetcherBadDepth, SkipPolicyHandsOutTheBadFrameAndGoesOn) {
-  FramePrefetcher prefetcher(dataset, expect, 0, 3, 4, BadFramePolicy::skip);
+  FramePrefetcher prefetcher(sequence, 0, 3, 4, BadFramePolicy::skip);
   EXPECT_TRUE(std::holds_alternative<RgbdFrame>(*prefetcher.next()));
   const auto bad = prefetcher.next();
   ASSERT_TRUE(bad.has_value());

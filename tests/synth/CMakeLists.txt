@@ -3,7 +3,8 @@ stillslam_add_test(synth_tests unit
   settings_texture_test.cpp
   shapes_test.cpp
   sequence_test.cpp
-  dataset_writer_test.cpp)
+  dataset_writer_test.cpp
+  euroc_layout_test.cpp)
 # The command test runs the CLI.
 add_dependencies(synth_tests stillslam_cli)
 # Full-resolution texture quality (ORB coverage, anti-aliasing): slower, label integration.

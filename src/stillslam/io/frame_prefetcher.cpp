@@ -7,7 +7,7 @@
 namespace stillslam {
 namespace {
 
-std::size_t checked_first(const RgbdDataset& dataset, std::size_t first, std::size_t last) {
+std::size_t checked_first(const FrameSequence& dataset, std::size_t first, std::size_t last) {
   if (first > last || last > dataset.size()) {
     throw Error(dataset.root(), fmt::format("frame range [{}, {}) is outside the {} frames of "
                                             "the dataset",
@@ -18,12 +18,11 @@ std::size_t checked_first(const RgbdDataset& dataset, std::size_t first, std::si
 
 }  // namespace
 
-FramePrefetcher::FramePrefetcher(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
-                                 std::size_t first, std::size_t last, std::size_t prefetch,
-                                 BadFramePolicy bad_frames)
-    : loader_([&dataset, expect,
-               bad_frames](std::size_t index) { return dataset.load(index, expect, bad_frames); },
-              checked_first(dataset, first, last), last, prefetch) {}
+FramePrefetcher::FramePrefetcher(const FrameSequence& sequence, std::size_t first, std::size_t last,
+                                 std::size_t prefetch, BadFramePolicy bad_frames)
+    : loader_(
+          [&sequence, bad_frames](std::size_t index) { return sequence.load(index, bad_frames); },
+          checked_first(sequence, first, last), last, prefetch) {}
 
 FramePrefetcher::FramePrefetcher(std::function<LoadedFrame(std::size_t)> load, std::size_t first,
                                  std::size_t last, std::size_t prefetch)

@@ -36,9 +36,12 @@ struct RgbdFrame {
   double timestamp = 0.0;
   cv::Mat colour;  // CV_8UC3, BGR
   cv::Mat grey;    // CV_8UC1
-  cv::Mat depth;   // CV_32FC1, metres; 0 where the sensor has no reading
+  cv::Mat depth;   // CV_32FC1, metres; 0 where the sensor has no reading; empty for stereo
+  // CV_8UC1: the rectified right image of a stereo pair (then `grey` is the rectified left
+  // one and `colour` the same as BGR); empty for RGB-D.
+  cv::Mat right;
   std::filesystem::path colour_path;
-  std::filesystem::path depth_path;
+  std::filesystem::path depth_path;  // the right image's file for a stereo pair
 };
 
 // A frame whose images cannot be used (ImageError): the run reports it and goes on.

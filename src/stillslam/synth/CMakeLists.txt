@@ -8,4 +8,5 @@ target_sources(stillslam PRIVATE
   camera_path.cpp
   renderer.cpp
   synthetic_sequence.cpp
-  dataset_writer.cpp)
+  dataset_writer.cpp
+  euroc_layout.cpp)

@@ -14,7 +14,9 @@
 #include <tbb/parallel_for.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "stillslam/synth/euroc_layout.hpp"
 #include "stillslam/synth/synthetic_sequence.hpp"
 #include "stillslam/util/atomic_file.hpp"
 #include "stillslam/util/error.hpp"
@@ -112,6 +114,7 @@ std::string description_json(const SyntheticSequence& sequence) {
   const nlohmann::json description = {
       {"generator", "stillslam synth"},
       {"scenario", std::string(to_string(s.scenario))},
+      {"layout", std::string(to_string(s.layout))},
       {"seed", s.seed},
       {"frames", s.frames},
       {"fps", s.fps},
@@ -171,9 +174,10 @@ void move_into_place(const fs::path& staging, const fs::path& directory) {
 // Removes the staging folder unless the write completed.
 class StagingFolder {
  public:
-  explicit StagingFolder(fs::path path) : path_(std::move(path)) {
+  StagingFolder(fs::path path, const std::vector<std::string>& subfolders)
+      : path_(std::move(path)) {
     std::error_code error;
-    for (const char* sub : {"rgb", "depth", "masks"}) {
+    for (const std::string& sub : subfolders) {
       fs::create_directories(path_ / sub, error);
       if (error) {
         throw Error(path_ / sub, "cannot create folder: " + error.message());
@@ -199,6 +203,37 @@ class StagingFolder {
   fs::path path_;
   bool committed_ = false;
 };
+
+void write_tum_lists(const SyntheticSequence& sequence, const std::vector<std::string>& stamps,
+                     const fs::path& root) {
+  const SynthSettings& settings = sequence.settings();
+  write_file_atomically(root / "rgb.txt", list_file("color images", stamps, "rgb", settings));
+  write_file_atomically(root / "depth.txt", list_file("depth maps", stamps, "depth", settings));
+  std::string associations;
+  for (const std::string& stamp : stamps) {
+    associations += fmt::format("{0} rgb/{0}.png {0} depth/{0}.png\n", stamp);
+  }
+  write_file_atomically(root / "associations.txt", associations);
+  write_file_atomically(root / "groundtruth.txt", ground_truth_file(sequence, stamps));
+  write_file_atomically(root / "orbslam_settings.yaml", orbslam_settings_yaml(settings));
+}
+
+void write_euroc_lists(const SyntheticSequence& sequence,
+                       const std::vector<std::int64_t>& nanoseconds, const fs::path& root) {
+  const SynthSettings& settings = sequence.settings();
+  const fs::path mav0 = root / "mav0";
+  for (const char* camera : {"cam0", "cam1"}) {
+    write_file_atomically(mav0 / camera / "data.csv", euroc_image_list(nanoseconds));
+  }
+  write_file_atomically(mav0 / "cam0" / "sensor.yaml",
+                        euroc_sensor_yaml(settings, SE3::identity(), "left camera (the body)"));
+  write_file_atomically(mav0 / "cam1" / "sensor.yaml",
+                        euroc_sensor_yaml(settings, sequence.left_from_right(),
+                                          "right camera of the rectified pair"));
+  write_file_atomically(mav0 / "state_groundtruth_estimate0" / "data.csv",
+                        euroc_ground_truth(sequence, nanoseconds));
+  write_file_atomically(root / "orbslam_settings.yaml", stereo_orbslam_settings_yaml(settings));
+}
 
 }  // namespace
 
@@ -257,10 +292,17 @@ SynthWriteSummary write_synthetic_dataset(const SynthSettings& settings, const f
   const SyntheticSequence sequence(settings);
   summary.scene_seconds = seconds_since(start);
 
-  StagingFolder staging(sibling_with_suffix(target_clean, ".partial-"));
+  const bool euroc = settings.layout == SynthLayout::euroc;
+  StagingFolder staging(sibling_with_suffix(target_clean, ".partial-"),
+                        euroc
+                            ? std::vector<std::string>{"mav0/cam0/data", "mav0/cam1/data",
+                                                       "mav0/state_groundtruth_estimate0", "masks"}
+                            : std::vector<std::string>{"rgb", "depth", "masks"});
   std::vector<std::string> stamps(sequence.size());
+  std::vector<std::int64_t> nanoseconds(sequence.size());
   for (std::size_t frame = 0; frame < sequence.size(); ++frame) {
     stamps[frame] = format_timestamp(sequence.timestamp(frame));
+    nanoseconds[frame] = euroc_nanoseconds(sequence.timestamp(frame));
   }
 
   const auto frames_start = Clock::now();
@@ -270,8 +312,17 @@ SynthWriteSummary write_synthetic_dataset(const SynthSettings& settings, const f
   tbb::parallel_for(std::size_t{0}, sequence.size(), [&](std::size_t frame) {
     const SynthFrame images = sequence.render(frame);
     const std::string name = stamps[frame] + ".png";
-    write_png(staging.path() / "rgb" / name, images.colour);
-    write_png(staging.path() / "depth" / name, images.depth);
+    if (euroc) {
+      const std::string grey_name = std::to_string(nanoseconds[frame]) + ".png";
+      cv::Mat grey;
+      cv::cvtColor(images.colour, grey, cv::COLOR_BGR2GRAY);
+      write_png(staging.path() / "mav0/cam0/data" / grey_name, grey);
+      cv::cvtColor(sequence.render_right(frame).colour, grey, cv::COLOR_BGR2GRAY);
+      write_png(staging.path() / "mav0/cam1/data" / grey_name, grey);
+    } else {
+      write_png(staging.path() / "rgb" / name, images.colour);
+      write_png(staging.path() / "depth" / name, images.depth);
+    }
     write_png(staging.path() / "masks" / name, images.mask);
     if (cv::countNonZero(images.mask) > 0) {
       with_movers.fetch_add(1, std::memory_order_relaxed);
@@ -284,17 +335,13 @@ SynthWriteSummary write_synthetic_dataset(const SynthSettings& settings, const f
   summary.frames_seconds = seconds_since(frames_start);
 
   const fs::path& root = staging.path();
-  write_file_atomically(root / "rgb.txt", list_file("color images", stamps, "rgb", settings));
-  write_file_atomically(root / "depth.txt", list_file("depth maps", stamps, "depth", settings));
+  if (euroc) {
+    write_euroc_lists(sequence, nanoseconds, root);
+  } else {
+    write_tum_lists(sequence, stamps, root);
+  }
   write_file_atomically(root / "masks.txt", list_file("moving-object masks (255 = moving object)",
                                                       stamps, "masks", settings));
-  std::string associations;
-  for (const std::string& stamp : stamps) {
-    associations += fmt::format("{0} rgb/{0}.png {0} depth/{0}.png\n", stamp);
-  }
-  write_file_atomically(root / "associations.txt", associations);
-  write_file_atomically(root / "groundtruth.txt", ground_truth_file(sequence, stamps));
-  write_file_atomically(root / "orbslam_settings.yaml", orbslam_settings_yaml(settings));
   // Written last: its presence marks a complete synth output.
   write_file_atomically(root / "synth.json", description_json(sequence));
   staging.commit_to(target_clean);

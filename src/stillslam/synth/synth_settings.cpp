@@ -43,7 +43,22 @@ SynthScenario parse_scenario(std::string_view name) {
               "' is unknown (expected static, dynamic or loop)");
 }
 
+std::string_view to_string(SynthLayout layout) {
+  return layout == SynthLayout::euroc ? "euroc" : "tum";
+}
+
+SynthLayout parse_layout(std::string_view name) {
+  for (const auto layout : {SynthLayout::tum, SynthLayout::euroc}) {
+    if (name == to_string(layout)) {
+      return layout;
+    }
+  }
+  throw Error("synth settings: layout '" + std::string(name) +
+              "' is unknown (expected tum or euroc)");
+}
+
 void SynthSettings::validate() const {
+  require(positive_finite(stereo_baseline), "stereo_baseline", "must be positive");
   require(frames >= 1, "frames", "must be at least 1, got " + std::to_string(frames));
   require(positive_finite(fps), "fps", "must be positive, got " + std::to_string(fps));
   require(width >= 8 && height >= 8, "width/height",

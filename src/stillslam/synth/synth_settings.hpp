@@ -34,7 +34,15 @@ struct DepthNoiseSettings {
   double grazing_cosine = 0.1;          // |cos(view, normal)| below this reads as 0
 };
 
+// How the sequence is written: TUM RGB-D (colour, depth) or EuRoC stereo (grey cam0/cam1).
+enum class SynthLayout { tum, euroc };
+
+// "tum" / "euroc"; parse_layout throws stillslam::Error naming the value for anything else.
+std::string_view to_string(SynthLayout layout);
+SynthLayout parse_layout(std::string_view name);
+
 struct SynthSettings {
+  SynthLayout layout = SynthLayout::tum;
   SynthScenario scenario = SynthScenario::dynamic;
   int frames = 900;
   double fps = 30.0;
@@ -62,6 +70,9 @@ struct SynthSettings {
   // hit point only, which aliases, and exists to measure what the filtering buys.
   bool texture_filtering = true;
   DepthNoiseSettings depth_noise;
+  // EuRoC layout: the right camera sits this far (m) along the left camera's x axis, with the
+  // same intrinsics and orientation (a rectified pair).
+  double stereo_baseline = 0.1;
 
   // Throws stillslam::Error naming the field and the problem.
   void validate() const;

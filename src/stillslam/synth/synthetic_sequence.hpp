@@ -34,6 +34,10 @@ class SyntheticSequence {
   [[nodiscard]] SE3 pose(std::size_t frame) const;
   // Throws std::out_of_range for frame >= size().
   [[nodiscard]] SynthFrame render(std::size_t frame) const;
+  // The view of the right camera of a rectified pair: stereo_baseline along the camera's x.
+  [[nodiscard]] SynthFrame render_right(std::size_t frame) const;
+  // T_left_right of that pair.
+  [[nodiscard]] SE3 left_from_right() const;
 
  private:
   SynthSettings settings_;

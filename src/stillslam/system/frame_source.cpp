@@ -10,9 +10,9 @@ namespace {
 
 class SequentialFrameSource final : public FrameSource {
  public:
-  SequentialFrameSource(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
-                        FrameRange range, std::size_t prefetch, BadFramePolicy bad_frames)
-      : prefetcher_(dataset, expect, range.first, range.end, prefetch, bad_frames) {}
+  SequentialFrameSource(const FrameSequence& sequence, FrameRange range, std::size_t prefetch,
+                        BadFramePolicy bad_frames)
+      : prefetcher_(sequence, range.first, range.end, prefetch, bad_frames) {}
 
   std::optional<LoadedFrame> next() override { return prefetcher_.next(); }
   [[nodiscard]] std::size_t dropped() const override { return 0; }
@@ -23,10 +23,10 @@ class SequentialFrameSource final : public FrameSource {
 
 class PlaybackFrameSource final : public FrameSource {
  public:
-  PlaybackFrameSource(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
-                      FrameRange range, double rate, BadFramePolicy bad_frames)
-      : worker_([this, &dataset, expect, range, rate, bad_frames](const std::stop_token& stop) {
-          produce(stop, dataset, expect, range, rate, bad_frames);
+  PlaybackFrameSource(const FrameSequence& sequence, FrameRange range, double rate,
+                      BadFramePolicy bad_frames)
+      : worker_([this, &sequence, range, rate, bad_frames](const std::stop_token& stop) {
+          produce(stop, sequence, range, rate, bad_frames);
         }) {}
 
   ~PlaybackFrameSource() override { worker_.request_stop(); }
@@ -51,22 +51,21 @@ class PlaybackFrameSource final : public FrameSource {
   }
 
  private:
-  void produce(const std::stop_token& stop, const RgbdDataset& dataset,
-               const RgbdImageExpectations& expect, FrameRange range, double rate,
-               BadFramePolicy bad_frames) {
+  void produce(const std::stop_token& stop, const FrameSequence& dataset, FrameRange range,
+               double rate, BadFramePolicy bad_frames) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
-    const double first_timestamp = dataset.record(range.first).timestamp;
+    const double first_timestamp = dataset.timestamp(range.first);
     try {
       for (std::size_t index = range.first; index < range.end && !stop.stop_requested(); ++index) {
-        const double offset_s = (dataset.record(index).timestamp - first_timestamp) / rate;
+        const double offset_s = (dataset.timestamp(index) - first_timestamp) / rate;
         const auto due = start + std::chrono::duration_cast<Clock::duration>(
                                      std::chrono::duration<double>(offset_s));
         {
           std::unique_lock lock(mutex_);
           wake_.wait_until(lock, stop, due, [] { return false; });
         }
-        LoadedFrame frame = dataset.load(index, expect, bad_frames);
+        LoadedFrame frame = dataset.load(index, bad_frames);
         std::scoped_lock lock(mutex_);
         if (slot_) {
           ++dropped_;  // the tracker was still busy with an older frame
@@ -95,21 +94,18 @@ class PlaybackFrameSource final : public FrameSource {
 
 }  // namespace
 
-std::unique_ptr<FrameSource> make_sequential_source(const RgbdDataset& dataset,
-                                                    const RgbdImageExpectations& expect,
-                                                    FrameRange range, std::size_t prefetch,
+std::unique_ptr<FrameSource> make_sequential_source(const FrameSequence& sequence, FrameRange range,
+                                                    std::size_t prefetch,
                                                     BadFramePolicy bad_frames) {
-  return std::make_unique<SequentialFrameSource>(dataset, expect, range, prefetch, bad_frames);
+  return std::make_unique<SequentialFrameSource>(sequence, range, prefetch, bad_frames);
 }
 
-std::unique_ptr<FrameSource> make_playback_source(const RgbdDataset& dataset,
-                                                  const RgbdImageExpectations& expect,
-                                                  FrameRange range, double rate,
-                                                  BadFramePolicy bad_frames) {
+std::unique_ptr<FrameSource> make_playback_source(const FrameSequence& sequence, FrameRange range,
+                                                  double rate, BadFramePolicy bad_frames) {
   if (!(rate > 0.0)) {
     throw Error("--playback-rate must be positive, got " + std::to_string(rate));
   }
-  return std::make_unique<PlaybackFrameSource>(dataset, expect, range, rate, bad_frames);
+  return std::make_unique<PlaybackFrameSource>(sequence, range, rate, bad_frames);
 }
 
 }  // namespace stillslam

@@ -13,7 +13,7 @@
 #include <optional>
 #include <thread>
 
-#include "stillslam/io/rgbd_dataset.hpp"
+#include "stillslam/io/frame_sequence.hpp"
 
 namespace stillslam {
 
@@ -34,14 +34,11 @@ struct FrameRange {
   std::size_t end = 0;  // one past the last frame
 };
 
-std::unique_ptr<FrameSource> make_sequential_source(const RgbdDataset& dataset,
-                                                    const RgbdImageExpectations& expect,
-                                                    FrameRange range, std::size_t prefetch,
+std::unique_ptr<FrameSource> make_sequential_source(const FrameSequence& sequence, FrameRange range,
+                                                    std::size_t prefetch,
                                                     BadFramePolicy bad_frames);
 
-std::unique_ptr<FrameSource> make_playback_source(const RgbdDataset& dataset,
-                                                  const RgbdImageExpectations& expect,
-                                                  FrameRange range, double rate,
-                                                  BadFramePolicy bad_frames);
+std::unique_ptr<FrameSource> make_playback_source(const FrameSequence& sequence, FrameRange range,
+                                                  double rate, BadFramePolicy bad_frames);
 
 }  // namespace stillslam

@@ -70,6 +70,7 @@ std::optional<nlohmann::json> write_run_outputs(const std::filesystem::path& out
       {"dataset", description.dataset.string()},
       {"settings_file", description.settings_file.string()},
       {"tracker", description.tracker},
+      {"sensor", description.sensor},
       {"deterministic", description.deterministic},
       {"playback_rate", description.playback_rate ? nlohmann::json(*description.playback_rate)
                                                   : nlohmann::json(nullptr)}};

@@ -16,6 +16,7 @@ struct RunDescription {
   std::filesystem::path dataset;
   std::filesystem::path settings_file;
   std::string tracker;
+  std::string sensor = "rgbd";  // rgbd or stereo
   bool deterministic = false;
   std::optional<double> playback_rate;
   nlohmann::json settings;  // every settings key with its value

@@ -13,17 +13,15 @@
 
 namespace stillslam {
 
-RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
-                       RgbdTracker& tracker, const RunOptions& options,
-                       const ProgressCallback& progress) {
+RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
+                       const RunOptions& options, const ProgressCallback& progress) {
   const std::size_t end =
       options.max_frames ? std::min(*options.max_frames, dataset.size()) : dataset.size();
   const FrameRange range{0, end};
   const auto source =
       options.playback_rate
-          ? make_playback_source(dataset, expect, range, *options.playback_rate, options.bad_frames)
-          : make_sequential_source(dataset, expect, range, options.prefetch_frames,
-                                   options.bad_frames);
+          ? make_playback_source(dataset, range, *options.playback_rate, options.bad_frames)
+          : make_sequential_source(dataset, range, options.prefetch_frames, options.bad_frames);
 
   RunOutput output;
   const Stopwatch wall;

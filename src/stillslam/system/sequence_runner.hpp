@@ -8,8 +8,8 @@
 #include <stop_token>
 
 #include "stillslam/interface/rgbd_tracker.hpp"
+#include "stillslam/io/frame_sequence.hpp"
 #include "stillslam/io/ground_truth_masks.hpp"
-#include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/system/run_statistics.hpp"
 
 namespace stillslam {
@@ -40,8 +40,7 @@ struct RunOutput {
 using ProgressCallback = std::function<void(std::size_t, std::size_t)>;
 
 // Throws Error when every frame of the run was skipped (nothing to track).
-RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& expect,
-                       RgbdTracker& tracker, const RunOptions& options,
-                       const ProgressCallback& progress = {});
+RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
+                       const RunOptions& options, const ProgressCallback& progress = {});
 
 }  // namespace stillslam

@@ -46,7 +46,7 @@ class SlamSystem::Impl {
       : settings_(for_run_mode(std::move(settings))),
         vocabulary_(std::move(vocabulary)),
         database_(vocabulary_->word_count()),
-        frame_builder_(rig, settings_.orb, settings_.tracking.depth),
+        frame_builder_(rig, settings_.orb, settings_.tracking.depth, settings_.tracking.stereo),
         depth_registration_(make_depth_registration(*rig)),
         rejection_(settings_.rejection, rig->camera,
                    make_detection_provider(std::move(detector), settings_)),

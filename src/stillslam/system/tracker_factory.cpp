@@ -21,15 +21,16 @@ std::filesystem::path resolve_vocabulary_file(const Settings& settings,
   return shipped_default;
 }
 
-std::shared_ptr<const CameraRig> make_rgbd_rig(const Settings& settings) {
+std::shared_ptr<const CameraRig> make_camera_rig(const Settings& settings, SensorKind sensor) {
   auto rig = std::make_shared<CameraRig>();
-  rig->sensor = SensorKind::rgbd;
+  rig->sensor = sensor;
   rig->camera = settings.camera.camera;
   rig->bf = settings.camera.bf;
   // ORB-SLAM2: a point is close when its depth is below ThDepth baselines.
   rig->close_depth = settings.camera.bf / settings.camera.camera.fx() * settings.depth.th_depth;
   rig->depth_map_factor = settings.depth.depth_map_factor;
-  if (const DepthCameraSettings& d = settings.depth.depth_camera; d.enabled()) {
+  if (const DepthCameraSettings& d = settings.depth.depth_camera;
+      d.enabled() && sensor == SensorKind::rgbd) {
     const auto& colour = settings.camera.camera;
     const Eigen::Vector3d rotation_vector(d.rx, d.ry, d.rz);
     rig->depth_camera = DepthCameraCalibration{
@@ -49,11 +50,21 @@ DynamicRejectionSettings rejection_settings(const Settings& settings) {
 }
 
 std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool deterministic,
-                                          const std::filesystem::path& vocabulary_file) {
+                                          const std::filesystem::path& vocabulary_file,
+                                          SensorKind sensor) {
+  if (sensor == SensorKind::monocular) {
+    throw Error(
+        "monocular mode is not implemented yet (issue 11, monocular part): run rgbd or "
+        "stereo");
+  }
   switch (settings.run.tracker) {
     case TrackerKind::rgbd_odometry:
-      return std::make_unique<RgbdOdometryTracker>(settings.camera.camera, settings.rgbd_odometry,
-                                                   make_rgbd_rig(settings)->depth_camera);
+      if (sensor != SensorKind::rgbd) {
+        throw Error("--tracker rgbd-odometry needs depth images: it runs in rgbd mode only");
+      }
+      return std::make_unique<RgbdOdometryTracker>(
+          settings.camera.camera, settings.rgbd_odometry,
+          make_camera_rig(settings, SensorKind::rgbd)->depth_camera);
     case TrackerKind::slam: {
       SlamSettings slam;
       slam.orb = settings.orb;
@@ -64,10 +75,11 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       // A keyframe at least once a second when mapping idles (ORB-SLAM2: max frames = fps).
       slam.tracking.keyframes.max_frames = static_cast<int>(std::lround(settings.camera.fps));
       slam.tracking.max_frame_gap_s = settings.run.max_frame_gap_s;
+      slam.tracking.stereo = settings.stereo.matcher;
       auto vocabulary = std::make_shared<const Vocabulary>(Vocabulary::load(vocabulary_file));
       auto detector = make_detector_for(slam.rejection);
-      return std::make_unique<SlamSystem>(make_rgbd_rig(settings), std::move(vocabulary), slam,
-                                          std::move(detector));
+      return std::make_unique<SlamSystem>(make_camera_rig(settings, sensor), std::move(vocabulary),
+                                          slam, std::move(detector));
     }
   }
   throw Error("unknown tracker");

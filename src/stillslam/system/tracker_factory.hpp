@@ -15,12 +15,17 @@ namespace stillslam {
 std::filesystem::path resolve_vocabulary_file(const Settings& settings,
                                               const std::filesystem::path& shipped_default);
 
-std::shared_ptr<const CameraRig> make_rgbd_rig(const Settings& settings);
+// The rig of `sensor` from the settings' camera, Camera.bf and ThDepth (for stereo, the
+// rectified camera and bf: see stereo_setup.hpp).
+std::shared_ptr<const CameraRig> make_camera_rig(const Settings& settings, SensorKind sensor);
 
 // The dynamic-feature rejection stage's settings (Semantics.*, Dynamics.*).
 DynamicRejectionSettings rejection_settings(const Settings& settings);
 
+// Throws Error for the dense odometry on a sensor other than RGB-D and for a monocular sensor
+// (not implemented yet).
 std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool deterministic,
-                                          const std::filesystem::path& vocabulary_file);
+                                          const std::filesystem::path& vocabulary_file,
+                                          SensorKind sensor = SensorKind::rgbd);
 
 }  // namespace stillslam

@@ -1,5 +1,6 @@
 target_sources(stillslam PRIVATE
   frame_builder.cpp
+  stereo_observations.cpp
   pose_refinement.cpp
   local_map_tracker.cpp
   keyframe_policy.cpp

@@ -5,8 +5,12 @@
 namespace stillslam {
 
 FrameBuilder::FrameBuilder(std::shared_ptr<const CameraRig> rig, const OrbExtractorSettings& orb,
-                           DepthSamplingSettings depth)
-    : rig_(std::move(rig)), extractor_(orb, rig_->camera), depth_settings_(depth) {}
+                           DepthSamplingSettings depth, StereoMatcherSettings stereo)
+    : rig_(std::move(rig)), extractor_(orb, rig_->camera), depth_settings_(depth) {
+  if (rig_->sensor == SensorKind::stereo) {
+    stereo_.emplace(*rig_, extractor_, stereo);
+  }
+}
 
 float FrameBuilder::sample_depth(const cv::Mat& depth, const cv::Point2f& pixel) const {
   const int u = static_cast<int>(std::lround(pixel.x));
@@ -50,7 +54,10 @@ Frame FrameBuilder::build(std::uint64_t id, const RgbdFrame& image, OrbFeatures 
   const std::size_t n = observations.features.size();
   observations.depth.assign(n, 0.0F);
   observations.u_right.assign(n, -1.0F);
-  if (rig_->has_depth() && !image.depth.empty()) {
+  if (stereo_ && !image.right.empty()) {
+    stereo_->fill(observations.features, image.grey, image.right, observations.depth,
+                  observations.u_right);
+  } else if (rig_->has_depth() && !image.depth.empty()) {
     const auto bf = static_cast<float>(rig_->bf);
     for (std::size_t i = 0; i < n; ++i) {
       // Depth is registered to the distorted colour image, so it is sampled at the raw pixel.

@@ -1,12 +1,15 @@
 #pragma once
-// First step of tracking: an RGB-D image pair becomes a Frame — ORB features (undistorted), the
-// depth measured at each keypoint and its virtual right coordinate (ORB-SLAM2's RGB-D model).
+// First step of tracking: an RGB-D image pair or a rectified stereo pair becomes a Frame — ORB
+// features (undistorted), the depth at each keypoint and its (virtual) right coordinate: sampled
+// from the depth image (ORB-SLAM2's RGB-D model) or matched in the right image (stereo).
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "stillslam/features/orb_extractor.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/map/frame.hpp"
+#include "stillslam/tracking/stereo_observations.hpp"
 
 namespace stillslam {
 
@@ -23,8 +26,11 @@ struct DepthSamplingSettings {
 
 class FrameBuilder {
  public:
+  // `stereo` is used by a stereo rig only.
   FrameBuilder(std::shared_ptr<const CameraRig> rig, const OrbExtractorSettings& orb,
-               DepthSamplingSettings depth = {});
+               DepthSamplingSettings depth = {}, StereoMatcherSettings stereo = {});
+  FrameBuilder(const FrameBuilder&) = delete;  // stereo_ refers to extractor_
+  FrameBuilder& operator=(const FrameBuilder&) = delete;
 
   // `mask` (optional CV_8UC1): 0 where no keypoint may be detected.
   [[nodiscard]] Frame build(std::uint64_t id, const RgbdFrame& image,
@@ -45,6 +51,7 @@ class FrameBuilder {
   std::shared_ptr<const CameraRig> rig_;
   OrbExtractor extractor_;
   DepthSamplingSettings depth_settings_;
+  std::optional<StereoObservations> stereo_;  // for a stereo rig
 };
 
 }  // namespace stillslam

@@ -18,6 +18,7 @@ struct KeyframePolicySettings {
 
 struct TrackingSettings {
   DepthSamplingSettings depth;
+  StereoMatcherSettings stereo;  // Stereo.* (stereo rigs)
   OrbMatcherSettings matcher;
   PoseOptimizerSettings pose;
   KeyframePolicySettings keyframes;
