@@ -1,1 +1,1 @@
-stillslam_add_test(system_tests unit system_test.cpp)
+stillslam_add_test(system_tests unit system_test.cpp run_dataset_test.cpp)
