@@ -49,7 +49,7 @@ class SlamSystem::Impl {
       : settings_(for_run_mode(std::move(settings))),
         vocabulary_(std::move(vocabulary)),
         database_(vocabulary_->word_count()),
-        frame_builder_(rig, settings_.orb, settings_.tracking.depth),
+        frame_builder_(rig, settings_.orb, settings_.tracking.depth, settings_.tracking.stereo),
         depth_registration_(make_depth_registration(*rig)),
         deblurrer_(rig->camera, settings_.enhance),
         rejection_(settings_.rejection, rig->camera,
