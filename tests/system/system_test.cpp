@@ -111,6 +111,12 @@ TEST_F(SystemApi, RealTimeModeMapsOnItsThreadAndFinishesAtShutdown) {
   System slam(settings_file(), real_time);
   for (std::size_t i = 0; i < kFrames; ++i) {
     slam.track_rgbd(frames_[i].colour, frames_[i].depth, sequence_->timestamp(i));
+    // As a live caller's progress display would: the counters are read while the mapping
+    // thread changes the map (ThreadSanitizer runs this test). Tracking made the first
+    // keyframe itself, so it is there whatever the mapping thread has done so far.
+    const auto counters = slam.counters();
+    EXPECT_GE(counters.at("keyframes_created"), 1.0) << "frame " << i;
+    EXPECT_LE(counters.at("keyframes"), counters.at("keyframes_created")) << "frame " << i;
   }
   slam.shutdown();
   const Trajectory trajectory = slam.trajectory();

@@ -3,6 +3,7 @@
 // verification (RANSAC transform + guided matching) and correction (fusion, essential graph,
 // global bundle adjustment, in step or in the background). One call per keyframe that local
 // mapping finished.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -44,8 +45,9 @@ class LoopCloser {
   LoopVerifier verifier_;
   std::unique_ptr<BackgroundGlobalAdjustment> background_;  // real time only
   std::uint64_t last_loop_keyframe_ = 0;
-  int loops_closed_ = 0;
-  int global_adjustments_applied_ = 0;
+  // Counted on the mapping thread, read by whoever asks for the system's counters meanwhile.
+  std::atomic<int> loops_closed_{0};
+  std::atomic<int> global_adjustments_applied_{0};
 
   bool apply_background_result();
 };
