@@ -29,3 +29,8 @@ target_compile_definitions(sequence_bench PRIVATE
 # Dynamics.carriedMaskMaxAgeMs (a plain program printing one table).
 add_executable(carried_mask_study carried_mask_study.cpp)
 target_link_libraries(carried_mask_study PRIVATE stillslam stillslam_warnings CLI11::CLI11)
+
+# The soak benchmark: one sequence replayed for tens of thousands of frames through the
+# real-time system, RSS, map size and time per frame sampled (a plain program, JSON out).
+add_executable(soak_bench soak_bench.cpp)
+target_link_libraries(soak_bench PRIVATE stillslam stillslam_warnings CLI11::CLI11)
