@@ -19,6 +19,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(STILLSLAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STILLSLAM_SANITIZE_THREAD
+  "Build with ThreadSanitizer: the library, the CLI and only the tests that exercise threads" OFF)
 option(STILLSLAM_BUILD_TESTS "Build the test suite" ON)
 option(STILLSLAM_BUILD_BENCH "Build the benchmarks" ON)
 option(STILLSLAM_FUZZ "Build only the libFuzzer targets of the input parsers (clang; fuzz/)" OFF)

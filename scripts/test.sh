@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The whole test suite: unit tests under ASan + UBSan, a 90-second pass of the parsers' fuzzers,
-# the integration tests on the release build (whole-system runs are too slow under the
-# sanitizers), then the release build's whole suite again as a fresh clone sees it, with ../shared
-# and downloaded models hidden (tests that need them must skip with a message, and nothing else
-# may depend on them).
+# The whole test suite: unit tests under ASan + UBSan, the tests that exercise threads (real-time
+# mapping, the detection thread, background global BA, the prefetcher, termination signals) under
+# ThreadSanitizer with 0 reports allowed outside tests/tsan_suppressions.txt, a 90-second pass of
+# the parsers' fuzzers, the integration tests on the release build (whole-system runs are too slow
+# under the sanitizers), then the release build's whole suite again as a fresh clone sees it, with
+# ../shared and downloaded models hidden (tests that need them must skip with a message, and
+# nothing else may depend on them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_dependencies.sh"
@@ -11,6 +13,12 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh" sanitize
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-sanitize" -L unit --output-on-failure -j 2
+
+# ThreadSanitizer: only the library and the `threads`-labelled tests are built (build-tsan/); the
+# first report fails the test that made it.
+"$root/scripts/build.sh" tsan
+TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/tsan_suppressions.txt" \
+  ctest --test-dir "$root/build-tsan" -L threads --output-on-failure -j 2
 
 # A short pass of every parser's fuzzer (scripts/fuzz.sh SECONDS runs a longer one).
 "$root/scripts/fuzz.sh" 90

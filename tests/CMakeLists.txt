@@ -8,15 +8,38 @@ target_compile_definitions(stillslam_test_support INTERFACE
   STILLSLAM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   STILLSLAM_CLI_PATH="$<TARGET_FILE:stillslam_cli>")
 
-# stillslam_add_test(NAME LABEL SOURCES...): one GoogleTest executable per pipeline stage.
-# LABEL is "unit" (fast, run under the sanitizers) or "integration" (whole-system runs).
+# stillslam_add_test(NAME LABEL SOURCES... [THREADS GTEST_FILTER]): one GoogleTest executable per
+# pipeline stage. LABEL is "unit" (fast, run under the sanitizers) or "integration" (whole-system
+# runs). THREADS names (a gtest filter) the tests in it that exercise our threads: the
+# ThreadSanitizer build (STILLSLAM_SANITIZE_THREAD) builds only the executables that have some
+# (the others are EXCLUDE_FROM_ALL there) and runs only those tests, labelled "threads".
 function(stillslam_add_test name label)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "THREADS" "")
+  set(exclude "")
+  if(STILLSLAM_SANITIZE_THREAD AND NOT arg_THREADS)
+    set(exclude EXCLUDE_FROM_ALL)
+  endif()
+  add_executable(${name} ${exclude} ${arg_UNPARSED_ARGUMENTS})
+  set(test_main GTest::gtest_main)
+  if(STILLSLAM_SANITIZE_THREAD)
+    target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/serial_tbb_test_main.cpp)
+    set(test_main "")
+  endif()
   target_link_libraries(${name} PRIVATE stillslam stillslam_test_support stillslam_warnings
-                                        GTest::gtest GTest::gmock GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+                                        GTest::gtest GTest::gmock ${test_main})
+  if(NOT STILLSLAM_SANITIZE_THREAD)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  elseif(arg_THREADS)
+    gtest_discover_tests(${name} TEST_FILTER ${arg_THREADS}
+                         PROPERTIES LABELS threads DISCOVERY_TIMEOUT 120)
+  endif()
 endfunction()
 
-foreach(stage util geometry camera settings io eval synth odometry features semantics dynamics loop map mapping solve optimize system report integration)
+foreach(stage util geometry camera settings io eval synth odometry features semantics dynamics loop map mapping solve optimize system report)
   add_subdirectory(${stage})
 endforeach()
+# Whole-system runs of the CLI: far too slow under ThreadSanitizer (system/ and the stages' thread
+# tests cover the same threads there).
+if(NOT STILLSLAM_SANITIZE_THREAD)
+  add_subdirectory(integration)
+endif()

@@ -1,6 +1,10 @@
 add_executable(stillslam_cli main.cpp run_command.cpp eval_command.cpp report_command.cpp synth_command.cpp detect_command.cpp vocab_command.cpp
   consistency_command.cpp dataset_settings.cpp)
 set_target_properties(stillslam_cli PROPERTIES OUTPUT_NAME stillslam)
+# The ThreadSanitizer build runs thread tests only, none of which start the CLI.
+if(STILLSLAM_SANITIZE_THREAD)
+  set_target_properties(stillslam_cli PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 target_link_libraries(stillslam_cli PRIVATE stillslam stillslam_warnings CLI11::CLI11)
 # The vocabulary trained by `stillslam vocab train` and committed with the sources.
 target_compile_definitions(stillslam_cli PRIVATE

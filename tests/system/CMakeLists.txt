@@ -1,1 +1,2 @@
-stillslam_add_test(system_tests unit system_test.cpp)
+stillslam_add_test(system_tests unit system_test.cpp frame_source_test.cpp
+                   THREADS "SystemApi.RealTimeMode*:*PlaybackFrameSource.*")
