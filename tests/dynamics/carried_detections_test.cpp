@@ -215,6 +215,31 @@ TEST(CarriedDetections, TheCarriedBoxGetsItsMaskFromTheCurrentDepth) {
   EXPECT_EQ(pixel_iou(full_image_mask(without_depth[0]), before), 1.0);
 }
 
+TEST(CarriedDetections, APersonTheDetectorLostIsMissedAndOneItFoundIsNot) {
+  const cv::Mat before = render(FlatObject{}, SE3());
+  DetectedFrame earlier;
+  earlier.detections = {detection_of(before)};
+  earlier.timestamp = 1.0;
+  earlier.depth = depth_of(before, 2.0);
+  // A chair beside him moves with the camera only: never held.
+  Detection chair = detection_of(render(FlatObject{{-0.6, 0.2, 2.5}, 0.2, 0.3}, SE3()));
+  chair.class_name = "chair";
+  earlier.detections.push_back(chair);
+  const SE3 current_from_earlier(so3_exp(Eigen::Vector3d(0.0, -0.03, 0.0)),
+                                 Eigen::Vector3d(-0.05, 0.0, 0.0));
+  const cv::Mat after = render(FlatObject{}, current_from_earlier);
+
+  // This frame's detector found nobody: the person is missed, carried to where he is now.
+  const auto lost = carrier().missed(earlier, {}, current_from_earlier, kImage);
+  ASSERT_EQ(lost.size(), 1U);
+  EXPECT_EQ(lost[0].source, 0U);
+  EXPECT_GT(pixel_iou(full_image_mask(lost[0].detection), after), 0.85);
+
+  // It found him: nothing is missed.
+  EXPECT_TRUE(
+      carrier().missed(earlier, {detection_of(after)}, current_from_earlier, kImage).empty());
+}
+
 TEST(PlaneHomography, IsTheIdentityWithoutMotionAndKRKInverseAtInfinity) {
   const cv::Matx33d still = plane_homography(kCamera, SE3(), 2.0F);
   EXPECT_LT(cv::norm(still - cv::Matx33d::eye()), 1e-9);

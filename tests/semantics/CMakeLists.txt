@@ -7,6 +7,7 @@ stillslam_add_test(semantics_tests unit
   download_script_test.cpp
   image_transform_test.cpp
   instance_masks_test.cpp
+  mask_growth_test.cpp
   model_registry_test.cpp
   nms_test.cpp
   portrait_segmenter_test.cpp

@@ -208,6 +208,22 @@ TEST(SettingsOverrides, CarriedMaskMaxAgeIsADynamicsKeyInMilliseconds) {
   EXPECT_THROW(apply_overrides(s, {"Dynamics.carriedMaskMaxAgeMs=-1"}), Error);
 }
 
+TEST(SettingsOverrides, MissedDetectionHoldAndMaskGrowthAreKeys) {
+  Settings s = load_settings(settings_fixture("orbslam2_tum1.yaml")).settings;
+  EXPECT_DOUBLE_EQ(s.dynamics.missed_hold_ms, DynamicsSettings{}.missed_hold_ms);
+  apply_overrides(s, {"Dynamics.missedDetectionHoldMs=200"});
+  EXPECT_DOUBLE_EQ(s.dynamics.missed_hold_ms, 200.0);
+  EXPECT_THROW(apply_overrides(s, {"Dynamics.missedDetectionHoldMs=-5"}), Error);
+  EXPECT_DOUBLE_EQ(s.masks.growth.max_share, MaskGrowthSettings{}.max_share);
+  apply_overrides(s, {"Semantics.maskGrowthShare=0.1"});
+  EXPECT_DOUBLE_EQ(s.masks.growth.max_share, 0.1);
+  EXPECT_THROW(apply_overrides(s, {"Semantics.maskGrowthShare=2"}), Error);
+  EXPECT_DOUBLE_EQ(s.masks.depth.surface_step_relative, DepthMaskSettings{}.surface_step_relative);
+  apply_overrides(s, {"Semantics.maskSurfaceStep=0.03"});
+  EXPECT_DOUBLE_EQ(s.masks.depth.surface_step_relative, 0.03);
+  EXPECT_THROW(apply_overrides(s, {"Semantics.maskSurfaceStep=-1"}), Error);
+}
+
 TEST(SettingsOverrides, RejectBadInputNamingTheKey) {
   Settings s = load_settings(settings_fixture("orbslam2_tum1.yaml")).settings;
   const auto expect_error = [&s](const std::string& override_text, const std::string& words) {

@@ -149,4 +149,24 @@ std::vector<Detection> DetectionCarrier::carry(const FrameDetections& found, dou
   return carried;
 }
 
+std::vector<DetectionCarrier::Missed> DetectionCarrier::missed(
+    const DetectedFrame& earlier, const std::vector<Detection>& current,
+    const std::optional<SE3>& current_from_earlier, cv::Size image_size) const {
+  std::vector<Missed> lost;
+  for (std::size_t i = 0; i < earlier.detections.size(); ++i) {
+    const Detection& detection = earlier.detections[i];
+    if (!moves_by_itself_(detection)) {
+      continue;
+    }
+    const cv::Matx33d by_camera = plane_homography(camera_, current_from_earlier.value_or(SE3()),
+                                                   object_depth(detection, earlier.depth));
+    Detection moved = warp_detection(detection, by_camera, image_size);
+    if (!moved.box.empty() &&
+        same_object(moved, current, cv::Matx33d::eye(), image_size) == nullptr) {
+      lost.push_back({std::move(moved), i});
+    }
+  }
+  return lost;
+}
+
 }  // namespace stillslam

@@ -66,6 +66,20 @@ class DetectionCarrier {
 
   [[nodiscard]] bool expired(double source_time, double time) const;
 
+  // The objects that move by themselves among `earlier`'s detections which none of `current`
+  // (the present frame's own detections) overlaps once the camera motion `current_from_earlier`
+  // has moved them (as carry() does, without an own motion): a person the detector lost in
+  // this frame, behind another person or half out of the view. `source` is the index in
+  // `earlier.detections`.
+  struct Missed {
+    Detection detection;
+    std::size_t source = 0;
+  };
+  [[nodiscard]] std::vector<Missed> missed(const DetectedFrame& earlier,
+                                           const std::vector<Detection>& current,
+                                           const std::optional<SE3>& current_from_earlier,
+                                           cv::Size image_size) const;
+
  private:
   PinholeCamera camera_;
   double max_age_ms_;

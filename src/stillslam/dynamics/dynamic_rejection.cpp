@@ -51,6 +51,45 @@ std::vector<Detection> DynamicRejection::carried(const FrameDetections& found, d
   return carrier_.carry(found, time, motion, image_size);
 }
 
+void DynamicRejection::hold_missed(std::vector<Detection>& detections, const RgbdFrame& image,
+                                   const std::optional<SE3>& predicted_pose_cw) {
+  const double hold_ms = settings_.dynamics.missed_hold_ms;
+  if (hold_ms <= 0.0) {
+    return;
+  }
+  std::vector<double> seen(detections.size(), image.timestamp);
+  if (!recent_.detections.empty()) {
+    DetectedFrame young{{}, recent_.timestamp, recent_.depth};
+    std::vector<double> young_seen;
+    for (std::size_t i = 0; i < recent_.detections.size(); ++i) {
+      if ((image.timestamp - recent_seen_[i]) * 1000.0 <= hold_ms) {
+        young.detections.push_back(recent_.detections[i]);
+        young_seen.push_back(recent_seen_[i]);
+      }
+    }
+    std::optional<SE3> current_from_recent;
+    if (predicted_pose_cw) {
+      if (const std::optional<SE3> source = poses_.pose_at(recent_.timestamp)) {
+        current_from_recent = *predicted_pose_cw * source->inverse();
+      }
+    }
+    const std::vector<DetectionCarrier::Missed> lost =
+        carrier_.missed(young, detections, current_from_recent, image.grey.size());
+    std::vector<Detection> held;
+    held.reserve(lost.size());
+    for (const DetectionCarrier::Missed& missed : lost) {
+      held.push_back(missed.detection);
+    }
+    recut_from_depth(held, image.depth, image.grey.size(), settings_.masks);
+    for (std::size_t k = 0; k < held.size(); ++k) {
+      detections.push_back(std::move(held[k]));
+      seen.push_back(young_seen[lost[k].source]);
+    }
+  }
+  recent_ = {detections, image.timestamp, image.depth};
+  recent_seen_ = std::move(seen);
+}
+
 RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures features,
                                            const FeatureExtraction& extract,
                                            const std::optional<SE3>& predicted_pose_cw) {
@@ -70,6 +109,7 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
   std::vector<Detection> detections;
   if (found.own_frame) {
     detections = std::move(found.newest.detections);
+    hold_missed(detections, image, predicted_pose_cw);
   } else {
     outcome.detections_expired = carrier_.expired(found.newest.timestamp, image.timestamp);
     detections = carried(found, image.timestamp, predicted_pose_cw, image.grey.size());

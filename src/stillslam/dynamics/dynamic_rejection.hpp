@@ -71,11 +71,18 @@ class DynamicRejection {
                                                const std::optional<SE3>& predicted_pose_cw,
                                                cv::Size image_size) const;
 
+  // Adds to this frame's own `detections` the people it lost (DetectionCarrier::missed)
+  // and remembers them all for the next frame.
+  void hold_missed(std::vector<Detection>& detections, const RgbdFrame& image,
+                   const std::optional<SE3>& predicted_pose_cw);
+
   DynamicRejectionSettings settings_;
   std::unique_ptr<DetectionProvider> detections_;
   DynamicFeatureFilter filter_;
   DetectionCarrier carrier_;
   CameraMotionHistory poses_;
+  DetectedFrame recent_;             // the last own-frame detections, held ones included
+  std::vector<double> recent_seen_;  // per detection of recent_: when the detector saw it
 };
 
 // The detector the settings name when the strategy needs one, else null.

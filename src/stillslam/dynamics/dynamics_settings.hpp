@@ -90,6 +90,15 @@ struct DynamicsSettings {
   // they were 0.78 / 0.40 / 0.26 / 0.24 / 0.23 / 0.23 / 0.17). A mask is used while it shares
   // more with the person than it gets wrong (IoU >= 0.5): 700 ms, 21 frames at 30 Hz.
   double carried_max_age_ms = 700.0;
+  // Dynamics.missedDetectionHoldMs: a person (an object of a dynamic class) detected in an
+  // earlier frame that no detection of this frame overlaps is held, carried to this frame and
+  // re-cut from its depth, for up to this long since the detector last saw it. The detector
+  // loses people for a frame or a few where another person hides half of them or the image
+  // border cuts them, while the person is still there; 0 (the default) disables it. With
+  // 200 ms (6 frames at 30 Hz) the dynaug border composite (seed 0) lost precision: the held
+  // people added 200-300 falsely rejected keypoints in the frames they were added to (the
+  // person had moved on, or the frame's own detection overlapped him by less than the match).
+  double missed_hold_ms = 0.0;
   EpipolarCheckSettings epipolar;
   RegionStateSettings region_state;
   MobilitySettings mobility;

@@ -8,6 +8,7 @@ target_sources(stillslam PRIVATE
   dnn_net.cpp
   image_transform.cpp
   instance_masks.cpp
+  mask_growth.cpp
   mask_warp.cpp
   model_registry.cpp
   nms.cpp

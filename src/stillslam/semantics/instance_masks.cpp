@@ -201,6 +201,59 @@ void fill_unknown_runs(cv::Mat& mask, const cv::Mat& depth_roi, bool along_rows,
   }
 }
 
+// Labels the mask's pixels by the surface they belong to: 4-neighbours in the mask are one
+// component when their depths continue one surface (same_surface); a pixel without depth (a
+// dropout the closing or the run filling took in) joins the component that reaches it first
+// and passes on the depth read last before it. Components start at pixels with depth, so a
+// dropout between the person and the counter behind him does not join the two. Returns the
+// number of labels (0 = not in the mask).
+int label_surfaces(const cv::Mat& mask, const cv::Mat& depth_roi, double step_relative,
+                   cv::Mat& labels) {
+  labels = cv::Mat::zeros(mask.size(), CV_32S);
+  cv::Mat carried(mask.size(), CV_32F, cv::Scalar(0.0F));  // the depth each pixel passes on
+  std::vector<cv::Point> queue;
+  int count = 1;
+  auto flood = [&](cv::Point start) {
+    const int label = count++;
+    labels.at<int>(start) = label;
+    const float z = depth_roi.at<float>(start);
+    carried.at<float>(start) = z > 0.0F ? z : 0.0F;
+    queue.assign(1, start);
+    for (std::size_t next = 0; next < queue.size(); ++next) {
+      const cv::Point p = queue[next];
+      const float from = carried.at<float>(p);
+      for (const cv::Point d :
+           {cv::Point(1, 0), cv::Point(-1, 0), cv::Point(0, 1), cv::Point(0, -1)}) {
+        const cv::Point q = p + d;
+        if (q.x < 0 || q.y < 0 || q.x >= mask.cols || q.y >= mask.rows ||
+            mask.at<unsigned char>(q) == 0 || labels.at<int>(q) != 0) {
+          continue;
+        }
+        const float to = depth_roi.at<float>(q);
+        const bool read = to > 0.0F && std::isfinite(to);
+        if (read && from > 0.0F && !same_surface(from, to, step_relative)) {
+          continue;
+        }
+        labels.at<int>(q) = label;
+        carried.at<float>(q) = read ? to : from;
+        queue.push_back(q);
+      }
+    }
+  };
+  for (const bool with_depth : {true, false}) {
+    for (int v = 0; v < mask.rows; ++v) {
+      for (int u = 0; u < mask.cols; ++u) {
+        const float z = depth_roi.at<float>(v, u);
+        const bool read = z > 0.0F && std::isfinite(z);
+        if (mask.at<unsigned char>(v, u) != 0 && labels.at<int>(v, u) == 0 && read == with_depth) {
+          flood({u, v});
+        }
+      }
+    }
+  }
+  return count;
+}
+
 // SINet knows people only; "body" (Yolo-Fastest's person model) and other spellings count.
 bool is_person(const Detection& detection) {
   return canonical_coco_name(detection.class_name) == "person";
@@ -246,10 +299,12 @@ cv::Mat segment_layer(const cv::Mat& depth, const cv::Rect& box, float layer,
   }
   fill_unknown_runs(mask, depth_roi, true, {box.x == 0, box.x + box.width == depth.cols});
   fill_unknown_runs(mask, depth_roi, false, {box.y == 0, box.y + box.height == depth.rows});
-  // The object is what touches the core; other pixels at the same depth (a table edge beside a
-  // person) are separate components.
+  // The object is what touches the core (over one surface, when asked); other pixels in the
+  // depth band (a table edge beside a person, the counter behind him) are separate components.
   cv::Mat labels;
-  const int count = cv::connectedComponents(mask, labels, 8, CV_32S);
+  const int count = settings.surface_step_relative > 0.0
+                        ? label_surfaces(mask, depth_roi, settings.surface_step_relative, labels)
+                        : cv::connectedComponents(mask, labels, 8, CV_32S);
   if (count <= 1) {
     return {};
   }
@@ -358,7 +413,12 @@ void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& de
     } else if (depth.empty() && portrait.segmenter != nullptr && is_person(detection)) {
       segmentation = portrait.segmenter->segment(portrait.bgr, roi);
     }
+    const bool depth_layer = !detection.has_mask() && from_depth && pending.layer;
     fuse_instance_mask(detection, std::move(segmentation), image_size, settings.fusion);
+    if (depth_layer && detection.has_mask()) {
+      grow_mask_past_box(detection, depth, settings.growth, settings.depth.surface_step_relative,
+                         settings.depth.floor_rows_fraction);
+    }
     if (from_depth && detection.has_mask()) {
       claimed(detection.mask_roi).setTo(255, detection.mask);
     }

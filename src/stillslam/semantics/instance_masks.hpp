@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "stillslam/semantics/detection.hpp"
+#include "stillslam/semantics/mask_growth.hpp"
 
 namespace stillslam {
 
@@ -26,6 +27,14 @@ struct DepthMaskSettings {
   double back_m = 0.4;
   // (Around a ramp z(v) fitted along the rows: a person seen from above spans more depth than
   // their own thickness, the feet nearer than the head.)
+  // > 0: two neighbouring pixels are one surface when their depths differ by less than this
+  // share of the depth (through pixels without depth: of the last depth read before them),
+  // and the object is what its core reaches over one surface: a person's outline against what
+  // lies behind is a step of tens of centimetres even inside the depth band (a counter 0.3 m
+  // behind him); Kinect-class noise is about 1 % at 3 m. 0 (the default): the object is what
+  // its core reaches inside the band (8-connected). 0.03 did not raise the keypoint precision
+  // on the dynaug hard-people composites (see MaskGrowthSettings and README).
+  double surface_step_relative = 0.0;
   int min_core_pixels = 30;  // fewer valid core depths: no mask (eq. 4 then keeps the box)
   int close_radius_px = 4;   // closes depth holes inside the silhouette (Kinect edge dropouts)
   // Floor beside the feet: in the lowest floor_rows_fraction of the box, a pixel whose depth
@@ -56,6 +65,7 @@ struct InstanceMaskSettings {
   bool depth_masks = true;  // segment box-only detections from depth (RGB-D)
   DepthMaskSettings depth;
   MaskFusionSettings fusion;
+  MaskGrowthSettings growth;  // depth-layer masks past their boxes (after eq. 4)
 };
 
 // Box-local CV_8U mask (255 = object) of the dominant near depth layer inside `roi` of `depth`
@@ -84,7 +94,8 @@ struct PortraitMasks {
 
 // Gives every detection its fused mask, from the first source that applies: the model's own
 // mask when it has one; otherwise, when enabled and depth is given, the depth layer; otherwise,
-// for people when `portrait` has a segmenter, the portrait mask. Each goes through eq. 4.
+// for people when `portrait` has a segmenter, the portrait mask. Each goes through eq. 4; a
+// depth layer it keeps then grows past the box (mask_growth.hpp), the box with it.
 // Depth layers are segmented near to far so an object half hidden behind another gets its own
 // layer.
 void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& depth,

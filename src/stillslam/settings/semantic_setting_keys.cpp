@@ -157,6 +157,12 @@ std::vector<SettingKey> semantic_setting_keys() {
       "real-time mode: detections carried (warped) from an earlier frame are used up to this "
       "age (ms), >= 0; older ones are not used",
       kNonNegativeReal, [](auto& s) -> auto& { return s.dynamics.carried_max_age_ms; }));
+  keys.push_back(real_key(
+      "Dynamics.missedDetectionHoldMs", {},
+      "a person detected earlier whom no detection of this frame overlaps is carried to it "
+      "(re-cut from its depth) up to this long after the detector last saw them (ms), >= 0; "
+      "0 = off",
+      kNonNegativeReal, [](auto& s) -> auto& { return s.dynamics.missed_hold_ms; }));
   keys.push_back({"Semantics.modelsDir",
                   {},
                   "folder with the model files; empty = $STILLSLAM_MODELS_DIR or the defaults",
@@ -179,6 +185,16 @@ std::vector<SettingKey> semantic_setting_keys() {
       "Semantics.maskAreaRatio", {},
       "t_o of eq. 4: a mask covering less of its box than this is replaced by the box, in [0, 1]",
       kUnitInterval, [](auto& s) -> auto& { return s.masks.fusion.min_area_ratio; }));
+  keys.push_back(real_key(
+      "Semantics.maskGrowthShare", {},
+      "how far a depth-layer mask may grow past its box through depth-continuous pixels, as a "
+      "share of the box's size, in [0, 1]; 0 = masks stay in their boxes",
+      kUnitInterval, [](auto& s) -> auto& { return s.masks.growth.max_share; }));
+  keys.push_back(real_key(
+      "Semantics.maskSurfaceStep", {},
+      "> 0: a depth-layer mask keeps what its core reaches over one surface (neighbouring "
+      "depths within this share of the depth); 0 = anything in the depth band, >= 0",
+      kNonNegativeReal, [](auto& s) -> auto& { return s.masks.depth.surface_step_relative; }));
   keys.push_back(policy_key());
   for (std::string_view name : coco_class_names()) {
     keys.push_back(class_key(name));
