@@ -17,6 +17,6 @@ function(stillslam_add_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(stage util geometry camera settings io eval synth odometry features semantics dynamics loop map mapping solve optimize system report integration)
+foreach(stage util geometry camera settings io eval synth odometry features semantics dynamics loop map matching mapping solve optimize system report integration)
   add_subdirectory(${stage})
 endforeach()

@@ -1,29 +1,14 @@
 // The map's bookkeeping: observations, covisibility weights, the spanning tree, culling.
 #include <gtest/gtest.h>
 
+#include "map/test_frames.hpp"
 #include "stillslam/map/map.hpp"
 #include "stillslam/mapping/landmark_culling.hpp"
 
 namespace stillslam {
 namespace {
 
-// Frames with `n` keypoints that all have depth, at the identity pose.
-Frame make_frame(std::uint64_t id, std::size_t n) {
-  auto rig = std::make_shared<CameraRig>();
-  rig->camera = PinholeCamera(500, 500, 320, 240, 640, 480);
-  FeatureObservations observations;
-  for (std::size_t i = 0; i < n; ++i) {
-    cv::KeyPoint keypoint(static_cast<float>(10 + i), 20.0F, 31.0F, 0.0F, 0.0F, 0);
-    observations.features.keypoints.push_back(keypoint);
-    observations.features.undistorted.push_back(keypoint.pt);
-  }
-  observations.features.descriptors = cv::Mat::zeros(static_cast<int>(n), 32, CV_8U);
-  observations.depth.assign(n, 2.0F);
-  observations.u_right.assign(n, 300.0F);
-  Frame frame(id, static_cast<double>(id), rig, std::move(observations));
-  frame.set_pose(SE3());
-  return frame;
-}
+using test::make_frame;
 
 // Keyframes a, b, c where a-b share `ab` landmarks and b-c share `bc`.
 struct Chain {

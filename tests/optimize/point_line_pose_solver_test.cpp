@@ -159,6 +159,7 @@ TEST(PointLinePose, PointsAndLinesTogetherBeatTheInitialGuess) {
 
 TEST(PointLineWeighting, FollowsEquations11And12) {
   PointLineWeightSettings settings;
+  settings.rule = LineWeightRule::paper;
   settings.mu = 1.0;
   settings.ratio_limit = 0.5;
   PointLineWeighting weighting(settings);
@@ -177,6 +178,18 @@ TEST(PointLineWeighting, FollowsEquations11And12) {
   EXPECT_NEAR(w.point, 1.5, 1e-12);
   EXPECT_NEAR(w.line, 0.5, 1e-12);
   EXPECT_EQ(weighting.images(), 3U);
+}
+
+TEST(PointLineWeighting, AnchoredRuleKeepsPointsAtOneAndCapsLines) {
+  PointLineWeighting weighting;  // the default rule: anchored
+  // M_p = 0.5 as in the first image above: lambda_l = 0.5, points stay at 1.
+  PointLineWeights w = weighting.add({200, 40, 0.3});
+  EXPECT_DOUBLE_EQ(w.point, 1.0);
+  EXPECT_NEAR(w.line, 0.5, 1e-12);
+  // Few points, many lines (r_r = 3): the mean score passes 1 and the line weight stops there.
+  w = weighting.add({2, 6, 0.0});
+  EXPECT_DOUBLE_EQ(w.point, 1.0);
+  EXPECT_DOUBLE_EQ(w.line, 1.0);
 }
 
 }  // namespace

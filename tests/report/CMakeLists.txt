@@ -1,1 +1,1 @@
-# tests of report/ are added as they land
+stillslam_add_test(report_tests unit run_report_test.cpp)

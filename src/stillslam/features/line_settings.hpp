@@ -73,17 +73,40 @@ struct LineMatcherSettings {
   double max_line_distance = 40.0;
 };
 
+// How lambda_p and lambda_l are made from eq 11's image score (see point_line_weights.hpp).
+enum class LineWeightRule {
+  // lambda_p = 1 (points keep ORB-SLAM2's weights), lambda_l = min(1, mean M_p): lines count
+  // more as the view gets more dynamic and richer in lines than in points. Our default.
+  anchored,
+  paper,  // eq 12 as printed
+};
+
+[[nodiscard]] inline std::optional<LineWeightRule> line_weight_rule_from_string(
+    std::string_view name) {
+  if (name == "anchored") {
+    return LineWeightRule::anchored;
+  }
+  if (name == "paper") {
+    return LineWeightRule::paper;
+  }
+  return std::nullopt;
+}
+[[nodiscard]] inline std::string_view to_string(LineWeightRule rule) {
+  return rule == LineWeightRule::paper ? "paper" : "anchored";
+}
+
 // Weights of the point and line terms in the cost (eqs 9, 11, 12).
 struct PointLineWeightSettings {
+  LineWeightRule rule = LineWeightRule::anchored;
   double mu = 1.0;           // mu of eq 11: s_r = mu S_d / S_0
   double ratio_limit = 0.5;  // r of eq 12: above it lambda_p = 1.25 mean(r_r)
   // delta of eq 10 on a line's error, pixels: the norm of its two endpoint distances.
   double huber_delta_px = 2.0;
 };
 
-// Lines.* settings (a later slice reads them from the settings file).
+// Lines.* settings.
 struct LineSettings {
-  bool enabled = false;  // Lines.enabled; the system tracks points only until lines are wired in
+  bool enabled = false;  // Lines.enabled: 0 = points only (ORB-SLAM2), 1 = points and lines
   LineExtractorSettings extractor;
   LineMatcherSettings matcher;
   PointLineWeightSettings weights;

@@ -29,6 +29,14 @@ struct KeypointRejection {
   bool dynamic_frame = false;
 };
 
+// A frame's line segments (trackers with line features): extracted outside the dynamic mask,
+// matched to line landmarks, and accepted by the pose solve.
+struct LineCounts {
+  int extracted = 0;
+  int matched = 0;
+  int inliers = 0;
+};
+
 struct TrackingResult {
   TrackingState state = TrackingState::not_initialised;
   std::optional<SE3> pose;  // T_world_camera, when the tracker has one for this frame
@@ -36,6 +44,7 @@ struct TrackingResult {
   int features = 0;  // features (or valid pixels) the tracker used
   std::vector<StageTime> stage_times;
   std::optional<KeypointRejection> rejection;  // when the tracker rejects dynamic keypoints
+  std::optional<LineCounts> lines;             // when the tracker uses line features
 };
 
 class RgbdTracker {

@@ -1,1 +1,3 @@
-target_sources(stillslam PRIVATE frame.cpp keyframe.cpp map_point.cpp map.cpp)
+target_sources(stillslam PRIVATE distinctive_descriptor.cpp frame.cpp keyframe.cpp landmark.cpp map_line.cpp
+                                 map_point.cpp
+                                 map.cpp)

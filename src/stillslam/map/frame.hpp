@@ -1,24 +1,38 @@
 #pragma once
-// One tracked image: its features, the depth measured at each keypoint, and which landmark
-// each keypoint was matched to. Frames are transient; a keyframe copies what it needs.
+// One tracked image: its features (keypoints and, when lines are on, line segments), the depth
+// measured at each, and which landmark each was matched to. Frames are transient; a keyframe
+// copies what it needs.
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "stillslam/features/line_extractor.hpp"
 #include "stillslam/features/orb_extractor.hpp"
+#include "stillslam/geometry/plucker_line.hpp"
 #include "stillslam/geometry/se3.hpp"
 #include "stillslam/loop/bow_vector.hpp"
 #include "stillslam/map/camera_rig.hpp"
 
 namespace stillslam {
 
+class MapLine;
 class MapPoint;
 class KeyFrame;
 
 struct FrameSemantics {
   bool dynamic_frame = false;
   cv::Mat dynamic_mask;  // CV_8U, 255 = a moving object; shared, never written after the frame
+};
+
+// Per-segment measurements (empty when Lines.enabled is 0): the segments with their LBD
+// descriptors, and each one's 3-D segment in the camera frame fitted to the depth along it
+// (solve/line_triangulation), nullopt where the depth does not support a line.
+struct LineObservations {
+  LineFeatures features;
+  std::vector<std::optional<LineSegment3d>> from_depth;
+
+  [[nodiscard]] std::size_t size() const { return features.size(); }
 };
 
 // Per-keypoint measurements shared by frames and keyframes.
@@ -28,6 +42,7 @@ struct FeatureObservations {
   std::vector<float> u_right;  // u - bf / depth, < 0 when there is no depth (ORB-SLAM2)
   BowVector bow;               // filled on demand (relocalisation, keyframes)
   FeatureVector feature_vector;
+  LineObservations lines;
 
   [[nodiscard]] std::size_t size() const { return features.size(); }
   [[nodiscard]] bool has_depth(std::size_t i) const { return depth[i] > 0.0F; }
@@ -56,6 +71,9 @@ class Frame {
   // rejected that match.
   std::vector<MapPoint*> landmarks;
   std::vector<bool> outliers;
+  // The same for line segment i.
+  std::vector<MapLine*> line_landmarks;
+  std::vector<bool> line_outliers;
 
   // Reference keyframe: the one sharing most landmarks with this frame.
   KeyFrame* reference_keyframe = nullptr;
@@ -66,7 +84,8 @@ class Frame {
   FrameSemantics semantics;
 
   [[nodiscard]] std::size_t matched_landmarks() const;
-  void clear_landmarks();
+  [[nodiscard]] std::size_t matched_lines() const;
+  void clear_landmarks();  // of both kinds
 
  private:
   std::uint64_t id_;

@@ -3,12 +3,40 @@
 #include <algorithm>
 #include <limits>
 
+#include "stillslam/map/map_line.hpp"
 #include "stillslam/map/map_point.hpp"
 
 namespace stillslam {
 namespace {
 // ORB-SLAM keeps covisibility edges between keyframes sharing at least 15 landmarks.
 constexpr int kMinCovisibilityWeight = 15;
+
+// Adds one vote per landmark shared with each other keyframe; any landmark kind.
+template <typename Landmark>
+void count_shared(const KeyFrame* self, const std::vector<Landmark*>& landmarks,
+                  KeyframeWeights& counts) {
+  for (const Landmark* landmark : landmarks) {
+    if (landmark == nullptr || landmark->is_bad()) {
+      continue;
+    }
+    for (const auto& [other, index] : landmark->observations()) {
+      if (other != self && !other->is_bad()) {
+        ++counts[other];
+      }
+    }
+  }
+}
+
+// The keyframe is gone: its landmarks (any kind) forget it.
+template <typename Landmark>
+void forget_keyframe(KeyFrame* self, std::vector<Landmark*>& landmarks) {
+  for (Landmark*& landmark : landmarks) {
+    if (landmark != nullptr) {
+      landmark->erase_observation(self);
+      landmark = nullptr;
+    }
+  }
+}
 }  // namespace
 
 KeyFrame::KeyFrame(std::uint64_t id, const Frame& frame)
@@ -18,7 +46,8 @@ KeyFrame::KeyFrame(std::uint64_t id, const Frame& frame)
       timestamp_(frame.timestamp()),
       rig_(frame.rig_ptr()),
       observations_(frame.observations()),
-      landmarks_(frame.landmarks) {
+      landmarks_(frame.landmarks),
+      line_landmarks_(frame.line_landmarks) {
   set_pose(*frame.pose());
 }
 
@@ -55,16 +84,8 @@ std::set<MapPoint*, ById<MapPoint>> KeyFrame::landmark_set() const {
 
 void KeyFrame::update_connections() {
   KeyframeWeights counts;
-  for (const MapPoint* point : landmarks_) {
-    if (point == nullptr || point->is_bad()) {
-      continue;
-    }
-    for (const auto& [other, index] : point->observations()) {
-      if (other != this && !other->is_bad()) {
-        ++counts[other];
-      }
-    }
-  }
+  count_shared(this, landmarks_, counts);
+  count_shared(this, line_landmarks_, counts);
   if (counts.empty()) {
     return;
   }
@@ -160,12 +181,8 @@ void KeyFrame::set_bad() {
   for (auto& [other, weight] : connections_) {
     other->erase_connection(this);
   }
-  for (std::size_t i = 0; i < landmarks_.size(); ++i) {
-    if (landmarks_[i] != nullptr) {
-      landmarks_[i]->erase_observation(this);
-      landmarks_[i] = nullptr;
-    }
-  }
+  forget_keyframe(this, landmarks_);
+  forget_keyframe(this, line_landmarks_);
   connections_.clear();
   ordered_covisibles_.clear();
   ordered_weights_.clear();

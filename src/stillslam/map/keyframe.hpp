@@ -49,10 +49,16 @@ class KeyFrame {
   [[nodiscard]] int tracked_landmarks(int min_observations) const;
   [[nodiscard]] std::set<MapPoint*, ById<MapPoint>> landmark_set() const;
 
+  // --- line landmarks (one per line segment of observations().lines) ----------------------
+  [[nodiscard]] MapLine* line_landmark(std::size_t index) const { return line_landmarks_[index]; }
+  [[nodiscard]] const std::vector<MapLine*>& line_landmarks() const { return line_landmarks_; }
+  void set_line_landmark(std::size_t index, MapLine* line) { line_landmarks_[index] = line; }
+  void erase_line_landmark(std::size_t index) { line_landmarks_[index] = nullptr; }
+
   // --- covisibility graph ------------------------------------------------------------------
   // Recomputes this keyframe's edges from its landmarks' observations (weight = shared
-  // landmarks, kept when >= 15, or the single best when none reaches it, as ORB-SLAM) and
-  // updates the other side of each edge. On first call also attaches to the spanning tree.
+  // landmarks of both kinds, kept when >= 15, or the single best when none reaches it, as ORB-SLAM)
+  // and updates the other side of each edge. On first call also attaches to the spanning tree.
   void update_connections();
   void add_connection(KeyFrame* other, int weight);
   void erase_connection(KeyFrame* other);
@@ -98,6 +104,7 @@ class KeyFrame {
   SE3 pose_cw_;
   SE3 pose_wc_;
   std::vector<MapPoint*> landmarks_;
+  std::vector<MapLine*> line_landmarks_;
 
   KeyframeWeights connections_;
   std::vector<KeyFrame*> ordered_covisibles_;

@@ -26,26 +26,43 @@ void Map::erase_point(MapPoint* point) {
   active_points_.erase(point);
 }
 
-std::vector<KeyFrame*> Map::keyframes() const {
-  std::vector<KeyFrame*> result;
-  result.reserve(active_keyframes_.size());
-  for (KeyFrame* keyframe : active_keyframes_) {
-    if (!keyframe->is_bad()) {
-      result.push_back(keyframe);
+namespace {
+template <typename T, typename Set>
+std::vector<T*> good_members(const Set& active) {
+  std::vector<T*> result;
+  result.reserve(active.size());
+  for (T* member : active) {
+    if (!member->is_bad()) {
+      result.push_back(member);
     }
   }
   return result;
 }
+}  // namespace
+
+std::vector<KeyFrame*> Map::keyframes() const {
+  return good_members<KeyFrame>(active_keyframes_);
+}
 
 std::vector<MapPoint*> Map::points() const {
-  std::vector<MapPoint*> result;
-  result.reserve(active_points_.size());
-  for (MapPoint* point : active_points_) {
-    if (!point->is_bad()) {
-      result.push_back(point);
-    }
-  }
-  return result;
+  return good_members<MapPoint>(active_points_);
+}
+
+MapLine* Map::create_line(const LineSegment3d& segment_world, KeyFrame* reference,
+                          std::uint64_t created_in_frame) {
+  line_storage_.push_back(
+      std::make_unique<MapLine>(line_storage_.size(), segment_world, reference, created_in_frame));
+  MapLine* line = line_storage_.back().get();
+  active_lines_.insert(line);
+  return line;
+}
+
+void Map::erase_line(MapLine* line) {
+  active_lines_.erase(line);
+}
+
+std::vector<MapLine*> Map::lines() const {
+  return good_members<MapLine>(active_lines_);
 }
 
 }  // namespace stillslam

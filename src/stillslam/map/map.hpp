@@ -1,7 +1,8 @@
 #pragma once
-// The map owns every keyframe and landmark. Objects are never freed while the map lives (bad
-// ones leave the active sets but stay allocated), so the raw pointers that link keyframes,
-// landmarks and frames stay valid for as long as anyone can hold them.
+// The map owns every keyframe and landmark, of both kinds (points and lines). Objects are never
+// freed while the map lives (bad ones leave the active sets but stay allocated), so the raw
+// pointers that link keyframes, landmarks and frames stay valid for as long as anyone can hold
+// them.
 //
 // Locking: one reader-writer lock for the whole map. Tracking, local mapping and loop closing
 // take `read_lock()` while they read map state and `write_lock()` while they change it; long
@@ -16,6 +17,7 @@
 
 #include "stillslam/map/by_id.hpp"
 #include "stillslam/map/keyframe.hpp"
+#include "stillslam/map/map_line.hpp"
 #include "stillslam/map/map_point.hpp"
 
 namespace stillslam {
@@ -36,15 +38,23 @@ class Map {
   KeyFrame* create_keyframe(const Frame& frame);
   MapPoint* create_point(const Eigen::Vector3d& position_world, KeyFrame* reference,
                          std::uint64_t created_in_frame);
+  MapLine* create_line(const LineSegment3d& segment_world, KeyFrame* reference,
+                       std::uint64_t created_in_frame);
   // Removes from the active sets; the object stays allocated (see above).
   void erase_keyframe(KeyFrame* keyframe);
   void erase_point(MapPoint* point);
+  void erase_line(MapLine* line);
+  // The same, by landmark kind (for code written once for both).
+  void erase(MapPoint* point) { erase_point(point); }
+  void erase(MapLine* line) { erase_line(line); }
 
   // Active keyframes and points, ordered by id (deterministic iteration).
   [[nodiscard]] std::vector<KeyFrame*> keyframes() const;
   [[nodiscard]] std::vector<MapPoint*> points() const;
   [[nodiscard]] std::size_t keyframe_count() const { return active_keyframes_.size(); }
   [[nodiscard]] std::size_t point_count() const { return active_points_.size(); }
+  [[nodiscard]] std::vector<MapLine*> lines() const;
+  [[nodiscard]] std::size_t line_count() const { return active_lines_.size(); }
   // Every keyframe ever created, culled ones included, by id: the trajectory of frames whose
   // reference keyframe was culled is recovered through its parents.
   [[nodiscard]] const std::vector<std::unique_ptr<KeyFrame>>& all_keyframes() const {
@@ -65,6 +75,8 @@ class Map {
   std::vector<std::unique_ptr<MapPoint>> point_storage_;
   std::set<KeyFrame*, ById<KeyFrame>> active_keyframes_;
   std::set<MapPoint*, ById<MapPoint>> active_points_;
+  std::vector<std::unique_ptr<MapLine>> line_storage_;
+  std::set<MapLine*, ById<MapLine>> active_lines_;
   std::uint64_t big_changes_ = 0;
 };
 

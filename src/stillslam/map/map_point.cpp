@@ -5,7 +5,6 @@
 #include <limits>
 #include <vector>
 
-#include "stillslam/features/orb_matcher.hpp"
 #include "stillslam/features/scale_pyramid.hpp"
 #include "stillslam/map/keyframe.hpp"
 
@@ -13,44 +12,24 @@ namespace stillslam {
 
 MapPoint::MapPoint(std::uint64_t id, const Eigen::Vector3d& position_world, KeyFrame* reference,
                    std::uint64_t created_in_frame)
-    : id_(id),
-      position_(position_world),
-      reference_(reference),
-      first_keyframe_id_(reference != nullptr ? reference->id() : 0),
-      created_in_frame_(created_in_frame) {}
+    : Landmark(id, reference, created_in_frame), position_(position_world) {}
 
 void MapPoint::add_observation(KeyFrame* keyframe, std::size_t keypoint) {
-  if (!observations_.emplace(keyframe, keypoint).second) {
+  if (!insert_observation(keyframe, keypoint)) {
     return;
   }
   observation_count_ += keyframe->observations().u_right[keypoint] >= 0.0F ? 2 : 1;
 }
 
 void MapPoint::erase_observation(KeyFrame* keyframe) {
-  const auto it = observations_.find(keyframe);
-  if (it == observations_.end()) {
+  const auto index = remove_observation(keyframe);
+  if (!index) {
     return;
   }
-  observation_count_ -= keyframe->observations().u_right[it->second] >= 0.0F ? 2 : 1;
-  observations_.erase(it);
-  if (reference_ == keyframe) {
-    reference_ = observations_.empty() ? nullptr : observations_.begin()->first;
-  }
+  observation_count_ -= keyframe->observations().u_right[*index] >= 0.0F ? 2 : 1;
   if (observation_count_ <= 2) {
     set_bad();
   }
-}
-
-bool MapPoint::is_observed_by(const KeyFrame* keyframe) const {
-  return observations_.contains(const_cast<KeyFrame*>(keyframe));
-}
-
-std::optional<std::size_t> MapPoint::index_in(const KeyFrame* keyframe) const {
-  const auto it = observations_.find(const_cast<KeyFrame*>(keyframe));
-  if (it == observations_.end()) {
-    return std::nullopt;
-  }
-  return it->second;
 }
 
 void MapPoint::compute_distinctive_descriptor() {
@@ -61,37 +40,12 @@ void MapPoint::compute_distinctive_descriptor() {
       descriptors.push_back(keyframe->features().descriptor(index));
     }
   }
-  if (descriptors.empty()) {
-    return;
-  }
-  const std::size_t n = descriptors.size();
-  std::vector<int> distances(n * n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const int d = hamming_distance(descriptors[i], descriptors[j]);
-      distances[i * n + j] = d;
-      distances[j * n + i] = d;
-    }
-  }
-  // The descriptor whose median distance to the others is least.
-  std::size_t best = 0;
-  int best_median = std::numeric_limits<int>::max();
-  std::vector<int> row(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::copy_n(distances.begin() + static_cast<long>(i * n), n, row.begin());
-    std::nth_element(row.begin(), row.begin() + static_cast<long>((n - 1) / 2), row.end());
-    const int median = row[(n - 1) / 2];
-    if (median < best_median) {
-      best_median = median;
-      best = i;
-    }
-  }
-  descriptor_ = cv::Mat(1, 32, CV_8U);
-  std::copy_n(descriptors[best], 32, descriptor_.ptr<std::uint8_t>());
+  choose_descriptor(descriptors);
 }
 
 void MapPoint::update_normal_and_depth() {
-  if (observations_.empty() || reference_ == nullptr) {
+  KeyFrame* reference = reference_keyframe();
+  if (observations_.empty() || reference == nullptr) {
     return;
   }
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
@@ -102,13 +56,13 @@ void MapPoint::update_normal_and_depth() {
     ++n;
   }
   normal_ = normal / n;
-  const auto reference_index = index_in(reference_);
+  const auto reference_index = index_in(reference);
   if (!reference_index) {
     return;
   }
-  const double distance = (position_ - reference_->camera_centre()).norm();
-  const auto& pyramid = reference_->features().pyramid;
-  const int octave = reference_->features().keypoints[*reference_index].octave;
+  const double distance = (position_ - reference->camera_centre()).norm();
+  const auto& pyramid = reference->features().pyramid;
+  const int octave = reference->features().keypoints[*reference_index].octave;
   // Seen at `octave` from `distance`: the same patch is visible from distance * scale(octave)
   // (at level 0) down to the distance where it would need the coarsest level.
   max_distance_ = distance * pyramid.scale(octave);
@@ -119,11 +73,6 @@ int MapPoint::predict_octave(double distance, const ScalePyramid& pyramid) const
   const double ratio = max_distance_ / distance;
   int octave = static_cast<int>(std::ceil(std::log(ratio) / pyramid.log_scale_factor()));
   return std::clamp(octave, 0, pyramid.levels() - 1);
-}
-
-double MapPoint::found_ratio() const {
-  return static_cast<double>(found_.load(std::memory_order_relaxed)) /
-         static_cast<double>(std::max(1, visible_.load(std::memory_order_relaxed)));
 }
 
 void MapPoint::set_bad() {
@@ -151,8 +100,7 @@ void MapPoint::replace_with(MapPoint* other) {
       keyframe->erase_landmark(index);  // the keyframe already sees `other` at another keypoint
     }
   }
-  other->increase_found(found_.load());
-  other->increase_visible(visible_.load());
+  hand_counts_to(*other);
   other->compute_distinctive_descriptor();
 }
 

@@ -1,6 +1,23 @@
 #include "stillslam/mapping/landmark_culling.hpp"
 
 namespace stillslam {
+namespace {
+
+template <typename Landmark>
+int cull_moved(Map& map, const std::vector<Landmark*>& landmarks, int after_rejections) {
+  int culled = 0;
+  for (Landmark* landmark : landmarks) {
+    if (landmark != nullptr && !landmark->is_bad() &&
+        landmark->consecutive_rejections() >= after_rejections) {
+      landmark->set_bad();
+      map.erase(landmark);
+      ++culled;
+    }
+  }
+  return culled;
+}
+
+}  // namespace
 
 int cull_moved_landmarks(Map& map, KeyFrame& keyframe, const MappingSettings& settings) {
   if (settings.moved_after_rejections <= 0) {
@@ -10,41 +27,39 @@ int cull_moved_landmarks(Map& map, KeyFrame& keyframe, const MappingSettings& se
   window.push_back(&keyframe);
   int culled = 0;
   for (KeyFrame* member : window) {
-    for (MapPoint* point : member->landmarks()) {
-      if (point != nullptr && !point->is_bad() &&
-          point->consecutive_rejections() >= settings.moved_after_rejections) {
-        point->set_bad();
-        map.erase_point(point);
-        ++culled;
-      }
-    }
+    culled += cull_moved(map, member->landmarks(), settings.moved_after_rejections) +
+              cull_moved(map, member->line_landmarks(), settings.moved_after_rejections);
   }
   return culled;
 }
 
-int RecentLandmarks::cull(Map& map, std::uint64_t current_keyframe_id,
-                          const MappingSettings& settings) {
+template <typename Landmark>
+int RecentLandmarks<Landmark>::cull(Map& map, std::uint64_t current_keyframe_id,
+                                    const MappingSettings& settings) {
   int culled = 0;
-  for (auto it = points_.begin(); it != points_.end();) {
-    MapPoint* point = *it;
-    const std::uint64_t age = current_keyframe_id - point->first_keyframe_id();
-    if (point->is_bad()) {
-      it = points_.erase(it);
+  for (auto it = landmarks_.begin(); it != landmarks_.end();) {
+    Landmark* landmark = *it;
+    const std::uint64_t age = current_keyframe_id - landmark->first_keyframe_id();
+    if (landmark->is_bad()) {
+      it = landmarks_.erase(it);
       continue;
     }
-    if (point->found_ratio() < settings.min_found_ratio ||
-        (age >= 2 && point->observation_count() <= settings.min_observations)) {
-      point->set_bad();
-      map.erase_point(point);
+    if (landmark->found_ratio() < settings.min_found_ratio ||
+        (age >= 2 && landmark->observation_count() <= settings.min_observations)) {
+      landmark->set_bad();
+      map.erase(landmark);
       ++culled;
-      it = points_.erase(it);
+      it = landmarks_.erase(it);
     } else if (age >= 3) {
-      it = points_.erase(it);  // survived its probation
+      it = landmarks_.erase(it);  // survived its probation
     } else {
       ++it;
     }
   }
   return culled;
 }
+
+template class RecentLandmarks<MapPoint>;
+template class RecentLandmarks<MapLine>;
 
 }  // namespace stillslam

@@ -32,10 +32,15 @@ MappingReport LocalMapper::process(KeyFrame& keyframe, const std::function<bool(
   MappingReport report;
   {
     const auto lock = map_.write_lock();
-    for (MapPoint* point : integrate_keyframe(keyframe)) {
+    const CreatedLandmarks created = integrate_keyframe(keyframe);
+    for (MapPoint* point : created.points) {
       recent_.add(point);
     }
+    for (MapLine* line : created.lines) {
+      recent_lines_.add(line);
+    }
     report.culled_landmarks = recent_.cull(map_, keyframe.id(), settings_) +
+                              recent_lines_.cull(map_, keyframe.id(), settings_) +
                               cull_moved_landmarks(map_, keyframe, settings_);
     for (MapPoint* point :
          triangulate_new_landmarks(map_, keyframe, triangulation_matcher_, settings_)) {

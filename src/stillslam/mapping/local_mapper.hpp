@@ -38,7 +38,8 @@ class LocalMapper {
   MappingSettings settings_;
   LandmarkMatcher triangulation_matcher_;
   LandmarkMatcher fusion_matcher_;
-  RecentLandmarks recent_;
+  RecentLandmarks<MapPoint> recent_;
+  RecentLandmarks<MapLine> recent_lines_;
 };
 
 }  // namespace stillslam

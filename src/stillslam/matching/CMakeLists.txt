@@ -1,1 +1,1 @@
-target_sources(stillslam PRIVATE landmark_matcher.cpp)
+target_sources(stillslam PRIVATE landmark_matcher.cpp line_landmark_matcher.cpp)

@@ -9,11 +9,6 @@ namespace {
 constexpr int kNoMatch = -1;
 constexpr int kMaxDistance = std::numeric_limits<int>::max();
 
-bool inside(const ImageBounds& bounds, const Eigen::Vector2d& pixel) {
-  return pixel.x() >= bounds.min_x && pixel.x() < bounds.max_x && pixel.y() >= bounds.min_y &&
-         pixel.y() < bounds.max_y;
-}
-
 // A landmark whose keyframe observations exist is a real match; one without any (a temporary
 // point of the last frame) may be overwritten.
 bool has_real_landmark(const std::vector<MapPoint*>& landmarks, std::size_t index) {
@@ -69,6 +64,11 @@ void for_each_common_node(const FeatureVector& a, const FeatureVector& b, Visit&
 
 }  // namespace
 
+bool in_image(const ImageBounds& bounds, const Eigen::Vector2d& pixel) {
+  return pixel.x() >= bounds.min_x && pixel.x() < bounds.max_x && pixel.y() >= bounds.min_y &&
+         pixel.y() < bounds.max_y;
+}
+
 std::optional<LandmarkProjection> project_landmark(MapPoint* point, const SE3& pose_cw,
                                                    const CameraRig& rig,
                                                    const OrbFeatures& features,
@@ -80,7 +80,7 @@ std::optional<LandmarkProjection> project_landmark(MapPoint* point, const SE3& p
   LandmarkProjection projection;
   projection.point = point;
   projection.pixel = rig.camera.project(in_camera);
-  if (!inside(features.grid.bounds(), projection.pixel)) {
+  if (!in_image(features.grid.bounds(), projection.pixel)) {
     return std::nullopt;
   }
   const Eigen::Vector3d centre = pose_cw.inverse().translation();
@@ -123,7 +123,7 @@ int LandmarkMatcher::match_last_frame(Frame& current, const Frame& last,
       continue;
     }
     const Eigen::Vector2d pixel = rig.camera.project(in_camera);
-    if (!inside(features.grid.bounds(), pixel)) {
+    if (!in_image(features.grid.bounds(), pixel)) {
       continue;
     }
     const int last_octave = last.features().keypoints[i].octave;
@@ -326,7 +326,6 @@ int LandmarkMatcher::match_keyframe_by_projection(Frame& frame, const KeyFrame& 
   const SE3& pose_cw = *frame.pose();
   const CameraRig& rig = frame.rig();
   const OrbFeatures& features = frame.features();
-  const Eigen::Vector3d centre = frame.camera_centre();
   RotationHistogram histogram(settings_.orientation_bins);
   std::vector<std::size_t> added;
   int matches = 0;
@@ -335,19 +334,12 @@ int LandmarkMatcher::match_keyframe_by_projection(Frame& frame, const KeyFrame& 
         point->descriptor().empty()) {
       continue;
     }
-    const Eigen::Vector3d in_camera = pose_cw * point->position();
-    if (in_camera.z() <= 0.0) {
+    const auto projection = project_landmark(point, pose_cw, rig, features, kAnyViewAngle);
+    if (!projection) {
       continue;
     }
-    const Eigen::Vector2d pixel = rig.camera.project(in_camera);
-    if (!inside(features.grid.bounds(), pixel)) {
-      continue;
-    }
-    const double distance = (point->position() - centre).norm();
-    if (distance < point->min_distance() || distance > point->max_distance()) {
-      continue;
-    }
-    const int level = point->predict_octave(distance, features.pyramid);
+    const Eigen::Vector2d& pixel = projection->pixel;
+    const int level = projection->predicted_octave;
     const float r = radius * static_cast<float>(features.pyramid.scale(level));
     const auto candidates =
         features.grid.features_in_area(static_cast<float>(pixel.x()), static_cast<float>(pixel.y()),
@@ -466,29 +458,19 @@ int LandmarkMatcher::fuse(KeyFrame& keyframe, const std::vector<MapPoint*>& poin
   const SE3& pose_cw = keyframe.pose();
   const CameraRig& rig = keyframe.rig();
   const OrbFeatures& features = keyframe.features();
-  const Eigen::Vector3d centre = keyframe.camera_centre();
   int fused = 0;
   for (MapPoint* point : points) {
     if (point == nullptr || point->is_bad() || point->is_observed_by(&keyframe) ||
         point->descriptor().empty()) {
       continue;
     }
-    const Eigen::Vector3d in_camera = pose_cw * point->position();
-    if (in_camera.z() <= 0.0) {
+    const auto projection = project_landmark(point, pose_cw, rig, features);
+    if (!projection) {
       continue;
     }
-    const Eigen::Vector2d pixel = rig.camera.project(in_camera);
-    if (!inside(features.grid.bounds(), pixel)) {
-      continue;
-    }
-    const double u_right = pixel.x() - rig.bf / in_camera.z();
-    const Eigen::Vector3d ray = point->position() - centre;
-    const double distance = ray.norm();
-    if (distance < point->min_distance() || distance > point->max_distance() ||
-        ray.dot(point->normal()) < 0.5 * distance) {
-      continue;
-    }
-    const int level = point->predict_octave(distance, features.pyramid);
+    const Eigen::Vector2d& pixel = projection->pixel;
+    const double u_right = projection->u_right;
+    const int level = projection->predicted_octave;
     const float radius = radius_factor * static_cast<float>(features.pyramid.scale(level));
     const auto candidates = features.grid.features_in_area(static_cast<float>(pixel.x()),
                                                            static_cast<float>(pixel.y()), radius);
@@ -543,7 +525,6 @@ int LandmarkMatcher::match_with_pose(const KeyFrame& keyframe, const SE3& pose_c
                                      std::vector<MapPoint*>& matches, float radius) const {
   const CameraRig& rig = keyframe.rig();
   const OrbFeatures& features = keyframe.features();
-  const Eigen::Vector3d centre = pose_cw.inverse().translation();
   const std::set<MapPoint*> already(matches.begin(), matches.end());
   int found = 0;
   for (MapPoint* point : points) {
@@ -551,21 +532,12 @@ int LandmarkMatcher::match_with_pose(const KeyFrame& keyframe, const SE3& pose_c
         point->descriptor().empty()) {
       continue;
     }
-    const Eigen::Vector3d in_camera = pose_cw * point->position();
-    if (in_camera.z() <= 0.0) {
+    const auto projection = project_landmark(point, pose_cw, rig, features);
+    if (!projection) {
       continue;
     }
-    const Eigen::Vector2d pixel = rig.camera.project(in_camera);
-    if (!inside(features.grid.bounds(), pixel)) {
-      continue;
-    }
-    const Eigen::Vector3d ray = point->position() - centre;
-    const double distance = ray.norm();
-    if (distance < point->min_distance() || distance > point->max_distance() ||
-        ray.dot(point->normal()) < 0.5 * distance) {
-      continue;
-    }
-    const int level = point->predict_octave(distance, features.pyramid);
+    const Eigen::Vector2d& pixel = projection->pixel;
+    const int level = projection->predicted_octave;
     const float r = radius * static_cast<float>(features.pyramid.scale(level));
     const auto candidates = features.grid.features_in_area(static_cast<float>(pixel.x()),
                                                            static_cast<float>(pixel.y()), r);

@@ -26,9 +26,17 @@ struct LandmarkProjection {
   int predicted_octave = 0;
 };
 
+// Whether an undistorted pixel lies within a frame's image bounds (the frustum test of every
+// projection search, points and lines).
+[[nodiscard]] bool in_image(const ImageBounds& bounds, const Eigen::Vector2d& pixel);
+
+// For project_landmark: no limit on the viewing angle.
+inline constexpr double kAnyViewAngle = -2.0;
+
 // Projects `point` with `pose_cw`; nullopt when behind the camera, outside the image, outside
-// the point's scale-invariance distance range or seen at more than 60 degrees from its normal.
-// `features` gives the pyramid and the undistorted image bounds of the target frame.
+// the point's scale-invariance distance range or seen at more than 60 degrees from its normal
+// (min_view_cosine). `features` gives the pyramid and the undistorted image bounds of the
+// target frame. Every projection search of points goes through it.
 std::optional<LandmarkProjection> project_landmark(MapPoint* point, const SE3& pose_cw,
                                                    const CameraRig& rig,
                                                    const OrbFeatures& features,

@@ -27,6 +27,11 @@ PointLineWeights PointLineWeighting::weights() const {
   const double mean_score = score_sum_ / count;
   const double mean_ratio = ratio_sum_ / count;
   PointLineWeights weights;
+  if (settings_.rule == LineWeightRule::anchored) {
+    weights.point = 1.0;
+    weights.line = std::min(1.0, mean_score);
+    return weights;
+  }
   weights.point = mean_ratio <= settings_.ratio_limit ? mean_score : 1.25 * mean_ratio;
   weights.line = std::abs(1.0 - weights.point);
   return weights;

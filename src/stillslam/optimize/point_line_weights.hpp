@@ -4,9 +4,13 @@
 //   r_r = N_l / N_p, beta = 1 / (e^-N_p + 1), s_r = mu S_d / S_0, M_p = beta r_r + s_r;
 //   lambda_p = mean(M_p) if mean(r_r) <= r, else 1.25 mean(r_r); lambda_l = |1 - lambda_p|.
 // N_p, N_l: matched points and lines of the image; S_d / S_0: its dynamic area fraction.
-// Implemented as printed. Note what it does: in a static scene (s_r = 0) with few lines,
-// lambda_p = r_r is small and lambda_l = 1 - r_r large, and lambda_l vanishes when
-// mean(M_p) = 1; the paper gives neither mu nor r.
+// Implemented as printed (LineWeightRule::paper). Note what it does: in a static scene
+// (s_r = 0) with few lines, lambda_p = r_r is small and lambda_l = 1 - r_r large, and lambda_l
+// vanishes when mean(M_p) = 1, then grows again beyond; the paper gives neither mu nor r.
+// LineWeightRule::anchored (our default) keeps eq 11's score as the measure of how much the
+// image needs its lines, but anchors the points: lambda_p = 1 and lambda_l = min(1, mean M_p).
+// Points keep ORB-SLAM2's weighting, and lines weigh in as the view gets more dynamic or has
+// more matched lines than points, never more than a point per residual.
 #include <cstddef>
 
 #include "stillslam/features/line_settings.hpp"

@@ -116,6 +116,35 @@ std::string timing_plot(const nlohmann::json& stats) {
   return plot.render();
 }
 
+// Per-frame line segments (extracted / matched / inliers), when the run used line features;
+// empty otherwise.
+std::string line_count_plot(const nlohmann::json& stats) {
+  constexpr std::array<const char*, 3> kCounts = {"extracted", "matched", "inliers"};
+  std::array<PlotSeries, 3> series;
+  for (std::size_t k = 0; k < kCounts.size(); ++k) {
+    series[k] = {kCounts[k], kPalette[k], {}, {}};
+  }
+  if (stats.contains("frames")) {
+    for (const auto& frame : stats["frames"]) {
+      if (!frame.contains("lines")) {
+        continue;
+      }
+      for (std::size_t k = 0; k < kCounts.size(); ++k) {
+        series[k].x.push_back(frame.value("index", 0.0));
+        series[k].y.push_back(frame["lines"].value(kCounts[k], 0.0));
+      }
+    }
+  }
+  if (series[0].x.empty()) {
+    return {};
+  }
+  SvgLinePlot plot({"Line segments per frame", "frame", "segments", 1140, 320, false});
+  for (auto& one : series) {
+    plot.add(std::move(one));
+  }
+  return "<h2>Line features</h2>\n" + plot.render();
+}
+
 std::string statistics_row(const std::string& name, const nlohmann::json& s, double scale,
                            const std::string& unit) {
   return fmt::format(
@@ -212,6 +241,7 @@ std::string render_run_report(const RunReportInput& input) {
   if (ate) {
     html += error_plot(*ate);
   }
+  html += line_count_plot(input.stats);
   html += "<h2>Timing</h2>\n" + stage_table(input.stats) + timing_plot(input.stats);
   html += "</body></html>\n";
   return html;

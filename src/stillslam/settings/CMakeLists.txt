@@ -1,2 +1,2 @@
 target_sources(stillslam PRIVATE setting_value.cpp settings_registry.cpp settings.cpp
-                                 semantic_setting_keys.cpp)
+                                 semantic_setting_keys.cpp line_setting_keys.cpp)

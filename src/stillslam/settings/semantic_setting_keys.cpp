@@ -27,16 +27,6 @@ SettingKey text_key(std::string name, std::string help, Field field) {
           [field](const Settings& s) { return std::string(field(s)); }};
 }
 
-template <typename Field>
-SettingKey flag_key(std::string name, std::string help, Field field) {
-  return {std::move(name),
-          {},
-          std::move(help),
-          false,
-          [field](Settings& s, const SettingValue& v) { field(s) = v.as_flag(); },
-          [field](const Settings& s) { return std::string(field(s) ? "1" : "0"); }};
-}
-
 SettingKey strategy_key() {
   return {"Dynamics.strategy",
           {},

@@ -80,6 +80,17 @@ SettingKey int_key(std::string name, std::string help, Rule<std::int64_t> rule, 
           [field](const Settings& s) { return std::to_string(field(s)); }};
 }
 
+// A 0/1 key.
+template <typename Field>
+SettingKey flag_key(std::string name, std::string help, Field field) {
+  return {std::move(name),
+          {},
+          std::move(help),
+          false,
+          [field](Settings& s, const SettingValue& v) { field(s) = v.as_flag(); },
+          [field](const Settings& s) { return std::string(field(s) ? "1" : "0"); }};
+}
+
 inline constexpr Rule<double> kUnitInterval{[](double x) { return x >= 0.0 && x <= 1.0; },
                                             "must be in [0, 1]"};
 
@@ -87,5 +98,8 @@ inline constexpr Rule<double> kUnitInterval{[](double x) { return x >= 0.0 && x 
 
 // The Semantics.* and Dynamics.* keys (semantic_setting_keys.cpp).
 std::vector<SettingKey> semantic_setting_keys();
+
+// The Lines.* keys (line_setting_keys.cpp).
+std::vector<SettingKey> line_setting_keys();
 
 }  // namespace stillslam

@@ -12,6 +12,7 @@
 
 #include "stillslam/camera/pinhole_camera.hpp"
 #include "stillslam/dynamics/dynamics_settings.hpp"
+#include "stillslam/features/line_settings.hpp"
 #include "stillslam/features/orb_settings.hpp"
 #include "stillslam/semantics/class_policy.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
@@ -89,6 +90,7 @@ struct Settings {
   ClassPolicy class_policy = ClassPolicy::ypl();
   InstanceMaskSettings masks;
   DynamicsSettings dynamics;  // Dynamics.*
+  LineSettings lines;         // Lines.*: line features (YPL-SLAM), off by default
 
   std::filesystem::path source_file;  // empty when built from defaults
   // Primary names (see describe()) of the keys that the file or an override set; every other

@@ -316,6 +316,9 @@ std::vector<SettingKey> make_keys() {
   for (SettingKey& key : semantic_setting_keys()) {
     keys.push_back(std::move(key));
   }
+  for (SettingKey& key : line_setting_keys()) {
+    keys.push_back(std::move(key));
+  }
   return keys;
 }
 

@@ -100,6 +100,11 @@ nlohmann::json RunStatistics::frames_json() const {
         entry["dynamics"]["confusion"] = to_json(*frame.confusion);
       }
     }
+    if (frame.lines) {
+      entry["lines"] = {{"extracted", frame.lines->extracted},
+                        {"matched", frame.lines->matched},
+                        {"inliers", frame.lines->inliers}};
+    }
     frames.push_back(std::move(entry));
   }
   return frames;

@@ -26,6 +26,7 @@ struct FrameRecord {
   int regions = 0;
   bool dynamic_frame = false;
   std::optional<KeypointConfusion> confusion;
+  std::optional<LineCounts> lines;  // when the tracker uses line features
 };
 
 struct TimingSummary {

@@ -56,6 +56,7 @@ RunOutput run_sequence(const RgbdDataset& dataset, const RgbdImageExpectations& 
     record.state = result.state;
     record.is_keyframe = result.is_keyframe;
     record.features = result.features;
+    record.lines = result.lines;
     record.stage_times.push_back({"load", load_ms});
     for (auto& stage_time : result.stage_times) {
       record.stage_times.push_back(std::move(stage_time));

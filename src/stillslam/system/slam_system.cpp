@@ -46,7 +46,7 @@ class SlamSystem::Impl {
       : settings_(for_run_mode(std::move(settings))),
         vocabulary_(std::move(vocabulary)),
         database_(vocabulary_->word_count()),
-        frame_builder_(rig, settings_.orb, settings_.tracking.depth),
+        frame_builder_(rig, settings_.orb, settings_.tracking.depth, settings_.tracking.lines),
         depth_registration_(make_depth_registration(*rig)),
         rejection_(settings_.rejection, rig->camera,
                    make_detection_provider(std::move(detector), settings_)),
@@ -89,7 +89,16 @@ class SlamSystem::Impl {
         image, std::move(features),
         [&](const cv::Mat& allowed) { return frame_builder_.extract(image, allowed, &orb_cache); },
         tracker_->predicted_pose());
-    Frame frame = frame_builder_.build(next_frame_id_++, image, std::move(rejection.kept));
+    std::optional<LineCounts> line_counts;
+    LineObservations lines;
+    if (frame_builder_.extracts_lines()) {
+      clock.restart();
+      lines = frame_builder_.extract_lines(image, rejection.semantics.dynamic_mask);
+      result.stage_times.push_back({"lines", clock.elapsed_ms()});
+      line_counts = LineCounts{static_cast<int>(lines.size())};
+    }
+    Frame frame =
+        frame_builder_.build(next_frame_id_++, image, std::move(rejection.kept), std::move(lines));
     result.features = static_cast<int>(frame.size());
     if (settings_.rejection.dynamics.strategy != DynamicStrategy::none) {
       result.stage_times.push_back({"detection", rejection.detection_ms});
@@ -124,6 +133,11 @@ class SlamSystem::Impl {
     }
     result.state = outcome.state;
     result.is_keyframe = outcome.new_keyframe != nullptr;
+    if (line_counts) {
+      line_counts->matched = outcome.line_matches;
+      line_counts->inliers = outcome.line_inliers;
+      result.lines = line_counts;
+    }
     if (outcome.pose_cw) {
       result.pose = outcome.pose_cw->inverse();
     }
@@ -183,6 +197,7 @@ class SlamSystem::Impl {
         {"keyframes", static_cast<double>(map_.keyframe_count())},
         {"keyframes_created", static_cast<double>(map_.all_keyframes().size())},
         {"landmarks", static_cast<double>(map_.points().size())},
+        {"line_landmarks", static_cast<double>(map_.lines().size())},
         {"loops_closed", static_cast<double>(loop_closer_.loops_closed())},
         {"relocalisations", static_cast<double>(tracker_->relocalisations())},
         {"global_adjustments", static_cast<double>(loop_closer_.global_adjustments_applied())}};

@@ -64,6 +64,7 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       // A keyframe at least once a second when mapping idles (ORB-SLAM2: max frames = fps).
       slam.tracking.keyframes.max_frames = static_cast<int>(std::lround(settings.camera.fps));
       slam.tracking.max_frame_gap_s = settings.run.max_frame_gap_s;
+      slam.tracking.lines = settings.lines;
       auto vocabulary = std::make_shared<const Vocabulary>(Vocabulary::load(vocabulary_file));
       auto detector = make_detector_for(slam.rejection);
       return std::make_unique<SlamSystem>(make_rgbd_rig(settings), std::move(vocabulary), slam,

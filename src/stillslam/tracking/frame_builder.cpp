@@ -2,11 +2,44 @@
 
 #include <cmath>
 
+#include "stillslam/solve/line_triangulation.hpp"
+
 namespace stillslam {
 
 FrameBuilder::FrameBuilder(std::shared_ptr<const CameraRig> rig, const OrbExtractorSettings& orb,
-                           DepthSamplingSettings depth)
-    : rig_(std::move(rig)), extractor_(orb, rig_->camera), depth_settings_(depth) {}
+                           DepthSamplingSettings depth, const LineSettings& lines)
+    : rig_(std::move(rig)), extractor_(orb, rig_->camera), depth_settings_(depth) {
+  if (lines.enabled) {
+    line_extractor_.emplace(lines.extractor, rig_->camera);
+  }
+}
+
+LineObservations FrameBuilder::extract_lines(const RgbdFrame& image,
+                                             const cv::Mat& dynamic_mask) const {
+  LineObservations lines;
+  if (!line_extractor_) {
+    return lines;
+  }
+  lines.features = line_extractor_->extract(image.grey, dynamic_mask);
+  lines.from_depth.resize(lines.size());
+  if (!rig_->has_depth() || image.depth.empty()) {
+    return lines;
+  }
+  solve::LineFromDepthSettings fit;
+  fit.min_depth = depth_settings_.min_depth;
+  if (depth_settings_.max_depth > 0.0) {
+    fit.max_depth = depth_settings_.max_depth;
+  }
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    // The undistorted segment is sampled on the depth grid as it is: depth is registered to
+    // the distorted colour image, which differs by well under a pixel for the RGB-D sets here.
+    if (const auto fitted =
+            solve::line_from_depth(lines.features.segments[i], image.depth, rig_->camera, fit)) {
+      lines.from_depth[i] = fitted->segment;
+    }
+  }
+  return lines;
+}
 
 float FrameBuilder::sample_depth(const cv::Mat& depth, const cv::Point2f& pixel) const {
   const int u = static_cast<int>(std::lround(pixel.x));
@@ -44,9 +77,11 @@ OrbFeatures FrameBuilder::extract(const RgbdFrame& image, const cv::Mat& mask,
   return extractor_.extract(image.grey, mask, cache);
 }
 
-Frame FrameBuilder::build(std::uint64_t id, const RgbdFrame& image, OrbFeatures features) const {
+Frame FrameBuilder::build(std::uint64_t id, const RgbdFrame& image, OrbFeatures features,
+                          LineObservations lines) const {
   FeatureObservations observations;
   observations.features = std::move(features);
+  observations.lines = std::move(lines);
   const std::size_t n = observations.features.size();
   observations.depth.assign(n, 0.0F);
   observations.u_right.assign(n, -1.0F);

@@ -1,9 +1,14 @@
 #pragma once
 // First step of tracking: an RGB-D image pair becomes a Frame — ORB features (undistorted), the
-// depth measured at each keypoint and its virtual right coordinate (ORB-SLAM2's RGB-D model).
+// depth measured at each keypoint and its virtual right coordinate (ORB-SLAM2's RGB-D model),
+// and, with Lines.enabled, line segments outside the dynamic mask with the 3-D segment that
+// the depth along each supports.
 #include <cstdint>
 #include <memory>
+#include <optional>
 
+#include "stillslam/features/line_extractor.hpp"
+#include "stillslam/features/line_settings.hpp"
 #include "stillslam/features/orb_extractor.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/map/frame.hpp"
@@ -24,7 +29,7 @@ struct DepthSamplingSettings {
 class FrameBuilder {
  public:
   FrameBuilder(std::shared_ptr<const CameraRig> rig, const OrbExtractorSettings& orb,
-               DepthSamplingSettings depth = {});
+               DepthSamplingSettings depth = {}, const LineSettings& lines = {});
 
   // `mask` (optional CV_8UC1): 0 where no keypoint may be detected.
   [[nodiscard]] Frame build(std::uint64_t id, const RgbdFrame& image,
@@ -34,7 +39,13 @@ class FrameBuilder {
   // `cache`: see OrbImageCache (a second extraction of the same image reuses the first's work).
   [[nodiscard]] OrbFeatures extract(const RgbdFrame& image, const cv::Mat& mask = {},
                                     OrbImageCache* cache = nullptr) const;
-  [[nodiscard]] Frame build(std::uint64_t id, const RgbdFrame& image, OrbFeatures features) const;
+  [[nodiscard]] Frame build(std::uint64_t id, const RgbdFrame& image, OrbFeatures features,
+                            LineObservations lines = {}) const;
+  // Line segments off `dynamic_mask` (CV_8U, 255 = moving; may be empty) with their 3-D
+  // segments from depth; empty when lines are off.
+  [[nodiscard]] LineObservations extract_lines(const RgbdFrame& image,
+                                               const cv::Mat& dynamic_mask) const;
+  [[nodiscard]] bool extracts_lines() const { return line_extractor_.has_value(); }
   [[nodiscard]] const CameraRig& rig() const { return *rig_; }
   [[nodiscard]] const OrbExtractor& extractor() const { return extractor_; }
 
@@ -45,6 +56,7 @@ class FrameBuilder {
   std::shared_ptr<const CameraRig> rig_;
   OrbExtractor extractor_;
   DepthSamplingSettings depth_settings_;
+  std::optional<LineExtractor> line_extractor_;
 };
 
 }  // namespace stillslam

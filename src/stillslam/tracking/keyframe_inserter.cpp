@@ -18,6 +18,27 @@ MapPoint* create_landmark_from_depth(Map& map, KeyFrame& keyframe, std::size_t i
   return point;
 }
 
+int add_lines_from_depth(Map& map, KeyFrame& keyframe, Frame& frame) {
+  const LineObservations& lines = keyframe.observations().lines;
+  int created = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    // Tracking has dropped its temporary lines by now: a landmark here is a map line.
+    if (keyframe.line_landmark(i) != nullptr || !lines.from_depth[i]) {
+      continue;
+    }
+    const SE3& pose_wc = keyframe.pose_inverse();
+    MapLine* line =
+        map.create_line({pose_wc * lines.from_depth[i]->start, pose_wc * lines.from_depth[i]->end},
+                        &keyframe, keyframe.frame_id());
+    line->add_observation(&keyframe, i);
+    keyframe.set_line_landmark(i, line);
+    line->compute_distinctive_descriptor();
+    frame.line_landmarks[i] = line;
+    ++created;
+  }
+  return created;
+}
+
 KeyframeInsertion insert_initial_keyframe(Map& map, Frame& frame) {
   KeyframeInsertion insertion;
   frame.clear_landmarks();

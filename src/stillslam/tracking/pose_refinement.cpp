@@ -1,10 +1,65 @@
 #include "stillslam/tracking/pose_refinement.hpp"
 
+#include <cmath>
+
+#include "stillslam/map/map_line.hpp"
 #include "stillslam/map/map_point.hpp"
+#include "stillslam/optimize/point_line_pose_solver.hpp"
 
 namespace stillslam {
+namespace {
 
-int refine_frame_pose(Frame& frame, const PoseOptimizerSettings& settings) {
+// The frame's matched segments as observations of their map lines. An endpoint distance on
+// LSD octave k is measured on an image reduced 2^k times (Lines' default pyramid): sigma grows
+// with it. FLD segments are all on octave 0.
+std::vector<LineObservation> line_observations(const Frame& frame,
+                                               std::vector<std::size_t>& segment_of) {
+  const LineFeatures& features = frame.observations().lines.features;
+  std::vector<LineObservation> observations;
+  for (std::size_t i = 0; i < frame.line_landmarks.size(); ++i) {
+    const MapLine* line = frame.line_landmarks[i];
+    if (line == nullptr) {
+      continue;
+    }
+    LineObservation observation;
+    observation.line_world = line->line();
+    observation.measurement.start = features.segments[i].start;
+    observation.measurement.end = features.segments[i].end;
+    const double scale = std::pow(2.0, features.keylines[i].octave);
+    observation.measurement.inv_sigma2 = 1.0 / (scale * scale);
+    observation.is_outlier = frame.line_outliers[i];
+    observations.push_back(observation);
+    segment_of.push_back(i);
+  }
+  return observations;
+}
+
+// Drops the outlier matches of one landmark kind; returns the inliers with a keyframe
+// observation (temporary landmarks serve the pose only).
+template <typename Landmark>
+int discard_outliers(std::vector<Landmark*>& landmarks, std::vector<bool>& outliers,
+                     std::uint64_t frame_id) {
+  int remaining = 0;
+  for (std::size_t i = 0; i < landmarks.size(); ++i) {
+    if (landmarks[i] == nullptr) {
+      continue;
+    }
+    if (outliers[i]) {
+      // Seen but rejected in this frame: the local-map search must not offer it again.
+      landmarks[i]->last_frame_seen = frame_id;
+      landmarks[i] = nullptr;
+      outliers[i] = false;
+    } else if (landmarks[i]->observation_count() > 0) {
+      ++remaining;
+    }
+  }
+  return remaining;
+}
+
+}  // namespace
+
+int refine_frame_pose(Frame& frame, const PoseOptimizerSettings& settings,
+                      const LineTerms& line_terms) {
   const auto& features = frame.features();
   const auto& measurements = frame.observations();
   std::vector<PoseObservation> observations;
@@ -26,31 +81,40 @@ int refine_frame_pose(Frame& frame, const PoseOptimizerSettings& settings) {
     observations.push_back(observation);
     keypoint_of.push_back(i);
   }
-  const PoseOptimizationResult result =
-      optimize_pose(*frame.pose(), frame.rig().camera, frame.rig().bf, observations, settings);
-  frame.set_pose(result.T_camera_world);
+  std::vector<std::size_t> segment_of;
+  std::vector<LineObservation> lines = line_observations(frame, segment_of);
+  int inliers = 0;
+  if (lines.empty()) {
+    const PoseOptimizationResult result =
+        optimize_pose(*frame.pose(), frame.rig().camera, frame.rig().bf, observations, settings);
+    frame.set_pose(result.T_camera_world);
+    inliers = result.inlier_count;
+  } else {
+    PointLinePoseSettings solve;
+    solve.rounds = settings.rounds;
+    solve.iterations_per_round = settings.iterations_per_round;
+    solve.chi2_mono = settings.chi2_mono;
+    solve.chi2_stereo = settings.chi2_stereo;
+    solve.line_huber_delta_px = line_terms.huber_delta_px;
+    solve.min_observations = settings.min_observations;
+    const PointLinePoseResult result =
+        optimize_pose_points_lines(*frame.pose(), frame.rig().camera, frame.rig().bf, observations,
+                                   lines, line_terms.weights, solve);
+    frame.set_pose(result.T_camera_world);
+    inliers = result.point_inliers + result.line_inliers;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      frame.line_outliers[segment_of[k]] = lines[k].is_outlier;
+    }
+  }
   for (std::size_t k = 0; k < observations.size(); ++k) {
     frame.outliers[keypoint_of[k]] = observations[k].is_outlier;
   }
-  return result.inlier_count;
+  return inliers;
 }
 
 int discard_outlier_matches(Frame& frame) {
-  int remaining = 0;
-  for (std::size_t i = 0; i < frame.size(); ++i) {
-    if (frame.landmarks[i] == nullptr) {
-      continue;
-    }
-    if (frame.outliers[i]) {
-      // Seen but rejected in this frame: the local-map search must not offer it again.
-      frame.landmarks[i]->last_frame_seen = frame.id();
-      frame.landmarks[i] = nullptr;
-      frame.outliers[i] = false;
-    } else if (frame.landmarks[i]->observation_count() > 0) {
-      ++remaining;
-    }
-  }
-  return remaining;
+  return discard_outliers(frame.landmarks, frame.outliers, frame.id()) +
+         discard_outliers(frame.line_landmarks, frame.line_outliers, frame.id());
 }
 
 }  // namespace stillslam

@@ -18,6 +18,30 @@ int count_depth_keypoints(const Frame& frame) {
   return static_cast<int>(std::count_if(depth.begin(), depth.end(), [](float d) { return d > 0; }));
 }
 
+// Matches to temporary landmarks (no keyframe observation) served one pose only.
+template <typename Landmark>
+void drop_temporary(std::vector<Landmark*>& landmarks) {
+  for (auto& landmark : landmarks) {
+    if (landmark != nullptr && landmark->observation_count() < 1) {
+      landmark = nullptr;
+    }
+  }
+}
+
+// Tells each matched landmark of one kind whether the pose accepted it; forgets the rejected.
+template <typename Landmark>
+void settle_pose_checks(std::vector<Landmark*>& landmarks, std::vector<bool>& outliers) {
+  for (std::size_t i = 0; i < landmarks.size(); ++i) {
+    if (landmarks[i] != nullptr) {
+      landmarks[i]->record_pose_check(!outliers[i]);
+    }
+    if (outliers[i]) {
+      landmarks[i] = nullptr;
+      outliers[i] = false;
+    }
+  }
+}
+
 }  // namespace
 
 Tracker::Tracker(Map& map, KeyframeDatabase& database, const Vocabulary& vocabulary,
@@ -29,6 +53,7 @@ Tracker::Tracker(Map& map, KeyframeDatabase& database, const Vocabulary& vocabul
       settings_(std::move(settings)),
       motion_matcher_(with_ratio(settings_.matcher, 0.9F)),
       bow_matcher_(with_ratio(settings_.matcher, 0.7F)),
+      line_matcher_(settings_.lines.matcher),
       local_map_(settings_),
       relocalizer_(settings_) {}
 
@@ -53,6 +78,7 @@ bool Tracker::initialise(Frame& frame, TrackingOutcome& outcome) {
   {
     const auto lock = map_.write_lock();
     insertion = insert_initial_keyframe(map_, frame);
+    insertion.new_lines = add_lines_from_depth(map_, *insertion.keyframe, frame);
   }
   mapper_.insert(insertion.keyframe);
   outcome.new_keyframe = insertion.keyframe;
@@ -104,6 +130,25 @@ void Tracker::add_temporary_depth_points(Frame& last) {
   }
 }
 
+void Tracker::add_temporary_depth_lines(Frame& last) {
+  // As the points: the last frame's unmatched segments with a 3-D fit become temporary line
+  // landmarks for the motion-model search.
+  const SE3 pose_wc = last.pose()->inverse();
+  const LineObservations& lines = last.observations().lines;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    MapLine* existing = last.line_landmarks[i];
+    if ((existing != nullptr && existing->observation_count() > 0) || !lines.from_depth[i]) {
+      continue;
+    }
+    const LineSegment3d world{pose_wc * lines.from_depth[i]->start,
+                              pose_wc * lines.from_depth[i]->end};
+    auto line = std::make_unique<MapLine>(0, world, nullptr, last.id());
+    line->set_descriptor(lines.features.descriptors.row(static_cast<int>(i)));
+    last.line_landmarks[i] = line.get();
+    temporary_lines_.push_back(std::move(line));
+  }
+}
+
 void Tracker::refresh_last_frame() {
   Frame& last = *last_frame_;
   // Its reference keyframe may have moved under bundle adjustment since.
@@ -113,6 +158,7 @@ void Tracker::refresh_last_frame() {
   }
   if (last_keyframe_frame_ != last.id() && last.rig().has_depth()) {
     add_temporary_depth_points(last);
+    add_temporary_depth_lines(last);
   }
 }
 
@@ -133,10 +179,11 @@ bool Tracker::track_with_motion_model(Frame& frame) {
     matches =
         motion_matcher_.match_last_frame(frame, *last_frame_, 2.0F * settings_.last_frame_radius);
   }
+  matches += line_matcher_.match_last_frame(frame, *last_frame_);
   if (matches < settings_.min_motion_matches) {
     return false;
   }
-  refine_frame_pose(frame, settings_.pose);
+  refine_frame_pose(frame, settings_.pose, local_map_.line_terms());
   return discard_outlier_matches(frame) >= settings_.min_pose_inliers;
 }
 
@@ -193,6 +240,7 @@ void Tracker::maybe_insert_keyframe(Frame& frame, TrackingOutcome& outcome) {
   {
     const auto lock = map_.write_lock();
     insertion = insert_keyframe(map_, frame, settings_.close_points_per_keyframe);
+    insertion.new_lines = add_lines_from_depth(map_, *insertion.keyframe, frame);
   }
   mapper_.insert(insertion.keyframe);
   outcome.new_keyframe = insertion.keyframe;
@@ -243,6 +291,7 @@ TrackingOutcome Tracker::track(Frame frame) {
               ? 50
               : settings_.min_local_map_inliers;
       outcome.inliers = local.inliers;
+      outcome.line_inliers = local.line_inliers;
       ok = local.inliers >= required;
     }
   }
@@ -257,29 +306,22 @@ TrackingOutcome Tracker::track(Frame frame) {
     } else {
       velocity_.reset();
     }
-    // Matches to temporary points served this frame's pose only.
-    for (auto& point : frame.landmarks) {
-      if (point != nullptr && point->observation_count() < 1) {
-        point = nullptr;
-      }
-    }
+    drop_temporary(frame.landmarks);
+    drop_temporary(frame.line_landmarks);
     temporary_points_.clear();
+    temporary_lines_.clear();
+    // The map's first keyframe made its lines rather than matching them.
+    outcome.line_matches = outcome.new_keyframe ? 0 : static_cast<int>(frame.matched_lines());
     if (!outcome.new_keyframe) {
       maybe_insert_keyframe(frame, outcome);
     }
-    for (std::size_t i = 0; i < frame.size(); ++i) {
-      if (frame.landmarks[i] != nullptr) {
-        frame.landmarks[i]->record_pose_check(!frame.outliers[i]);
-      }
-      if (frame.outliers[i]) {
-        frame.landmarks[i] = nullptr;
-        frame.outliers[i] = false;
-      }
-    }
+    settle_pose_checks(frame.landmarks, frame.outliers);
+    settle_pose_checks(frame.line_landmarks, frame.line_outliers);
     outcome.pose_cw = frame.pose();
   } else {
     velocity_.reset();
     temporary_points_.clear();
+    temporary_lines_.clear();
     frame.clear_landmarks();
   }
   outcome.state = state_;

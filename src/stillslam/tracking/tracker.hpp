@@ -12,6 +12,7 @@
 #include "stillslam/loop/vocabulary.hpp"
 #include "stillslam/map/map.hpp"
 #include "stillslam/matching/landmark_matcher.hpp"
+#include "stillslam/matching/line_landmark_matcher.hpp"
 #include "stillslam/tracking/keyframe_policy.hpp"
 #include "stillslam/tracking/local_map_tracker.hpp"
 #include "stillslam/tracking/relocalizer.hpp"
@@ -37,7 +38,9 @@ struct TrackingOutcome {
   std::optional<SE3> pose_cw;
   KeyFrame* new_keyframe = nullptr;
   bool relocalised = false;
-  int inliers = 0;
+  int inliers = 0;       // points and lines
+  int line_matches = 0;  // segments matched to line landmarks before the final pose solve
+  int line_inliers = 0;  // ... and accepted by it
 };
 
 // What is needed to rebuild a frame's pose after the map has been optimised: its pose relative
@@ -70,6 +73,7 @@ class Tracker {
   bool relocalise(Frame& frame, TrackingOutcome& outcome);
   void refresh_last_frame();
   void add_temporary_depth_points(Frame& last);
+  void add_temporary_depth_lines(Frame& last);
   void replace_fused_landmarks(Frame& frame) const;
   void compute_bow(Frame& frame) const;
   void maybe_insert_keyframe(Frame& frame, TrackingOutcome& outcome);
@@ -81,6 +85,7 @@ class Tracker {
   TrackingSettings settings_;
   LandmarkMatcher motion_matcher_;
   LandmarkMatcher bow_matcher_;
+  LineLandmarkMatcher line_matcher_;
   LocalMapTracker local_map_;
   Relocalizer relocalizer_;
 
@@ -95,6 +100,7 @@ class Tracker {
   // Depth points of the last frame that never became landmarks (ORB-SLAM2's "visual odometry"
   // points): owned here, valid for one frame.
   std::vector<std::unique_ptr<MapPoint>> temporary_points_;
+  std::vector<std::unique_ptr<MapLine>> temporary_lines_;  // the same for line segments
   std::vector<FramePoseRecord> records_;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 // Parameters of tracking, with ORB-SLAM2's values as defaults.
+#include "stillslam/features/line_settings.hpp"
 #include "stillslam/features/orb_matcher.hpp"
 #include "stillslam/optimize/pose_optimizer.hpp"
 #include "stillslam/tracking/frame_builder.hpp"
@@ -21,6 +22,7 @@ struct TrackingSettings {
   OrbMatcherSettings matcher;
   PoseOptimizerSettings pose;
   KeyframePolicySettings keyframes;
+  LineSettings lines;              // Lines.*: extraction, matching and weights of line landmarks
   int min_initial_points = 500;    // depth keypoints needed to initialise the map (RGB-D)
   float last_frame_radius = 7.0F;  // projection search radius from the last frame (RGB-D: 7)
   float local_map_radius = 1.0F;   // ... from the local map (3 just after relocalisation)

@@ -1,0 +1,1 @@
+stillslam_add_test(matching_tests unit line_landmark_matcher_test.cpp)
