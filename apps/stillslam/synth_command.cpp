@@ -61,8 +61,8 @@ void add_synth_command(CLI::App& app) {
       "synth", "Write a synthetic RGB-D sequence (TUM layout, ground truth, moving-object masks)");
   command->add_option("--out", options->out, "Output folder (replaced if it is an earlier output)")
       ->required();
-  command->add_option("--scenario", options->scenario, "static, dynamic or loop")
-      ->check(CLI::IsMember({"static", "dynamic", "loop"}))
+  command->add_option("--scenario", options->scenario, "static, dynamic, loop or weak_texture")
+      ->check(CLI::IsMember({"static", "dynamic", "loop", "weak_texture"}))
       ->capture_default_str();
   command->add_option("--frames", options->settings.frames, "Number of frames")
       ->check(CLI::PositiveNumber)

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "stillslam/synth/procedural_texture.hpp"
@@ -12,8 +13,8 @@ namespace stillslam::synth {
 namespace {
 
 TEST(SynthSettings, ScenarioNamesRoundTripAndUnknownNamesAreErrors) {
-  for (const auto scenario :
-       {SynthScenario::static_scene, SynthScenario::dynamic, SynthScenario::loop}) {
+  for (const auto scenario : {SynthScenario::static_scene, SynthScenario::dynamic,
+                              SynthScenario::loop, SynthScenario::weak_texture}) {
     EXPECT_EQ(parse_scenario(to_string(scenario)), scenario);
   }
   EXPECT_THROW(parse_scenario("sideways"), Error);
@@ -87,6 +88,41 @@ TEST(ProceduralTexture, HasContrastAtFineAndCoarseScales) {
   cv::absdiff(grey(cv::Rect(0, 0, grey.cols - 2, grey.rows)),
               grey(cv::Rect(2, 0, grey.cols - 2, grey.rows)), shifted_difference);
   EXPECT_GT(cv::mean(shifted_difference)[0], 4.0);
+}
+
+std::size_t fast_corners(const cv::Mat& texture) {
+  cv::Mat grey;
+  cv::cvtColor(texture, grey, cv::COLOR_BGR2GRAY);
+  std::vector<cv::KeyPoint> corners;
+  cv::FAST(grey, corners, 7, true);  // ORB-SLAM's lowest FAST threshold (minThFAST)
+  return corners.size();
+}
+
+TEST(PlainTexture, HasFewCornersButStrongStraightEdges) {
+  const ProceduralTextureSpec spec{1.0, 1.0, 0.003, 7};
+  const cv::Mat plain = generate_plain_texture(spec);
+  EXPECT_EQ(plain.size(), generate_procedural_texture(spec).size());
+  EXPECT_EQ(cv::norm(plain, generate_plain_texture(spec), cv::NORM_INF), 0.0);
+  // Corners only where the bands cross or meet the border: a handful per square metre, against
+  // thousands on the rich texture.
+  const std::size_t plain_corners = fast_corners(plain);
+  EXPECT_LT(plain_corners * 50, fast_corners(generate_procedural_texture(spec)));
+  EXPECT_LT(plain_corners, 100u);
+  // The bands: rows (or columns) that are dark across the whole texture.
+  cv::Mat grey;
+  cv::cvtColor(plain, grey, cv::COLOR_BGR2GRAY);
+  cv::Mat row_max;
+  cv::Mat column_max;
+  cv::reduce(grey, row_max, 1, cv::REDUCE_MAX);
+  cv::reduce(grey, column_max, 0, cv::REDUCE_MAX);
+  double background = 0.0;
+  cv::minMaxLoc(grey, nullptr, &background);
+  double darkest_row = 0.0;
+  double darkest_column = 0.0;
+  cv::minMaxLoc(row_max, &darkest_row);
+  cv::minMaxLoc(column_max, &darkest_column);
+  EXPECT_LT(darkest_row, 0.75 * background);
+  EXPECT_LT(darkest_column, 0.75 * background);
 }
 
 TEST(MipmappedTexture, LargeFootprintsAverageAndSmallOnesInterpolate) {

@@ -26,7 +26,7 @@ CameraPath::CameraPath(const SynthSettings& settings, const RoomLayout& layout) 
   const auto term = [&random](double amplitude, double min_hz, double max_hz) {
     return Sinusoid{amplitude, random.uniform(min_hz, max_hz), random.uniform(0.0, kTwoPi)};
   };
-  const bool movers = settings.scenario == SynthScenario::dynamic && settings.moving_objects > 0;
+  const bool movers = settings.has_movers();
   const double half_x = movers ? layout.camera_half_x_dynamic : layout.camera_half_x_static;
   const double half_y = layout.camera_half_y;
 

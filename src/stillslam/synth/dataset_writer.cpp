@@ -125,7 +125,7 @@ std::string description_json(const SyntheticSequence& sequence) {
       {"max_depth", s.max_depth},
       {"start_timestamp", s.start_timestamp},
       {"static_boxes", s.static_boxes},
-      {"moving_objects", s.scenario == SynthScenario::dynamic ? s.moving_objects : 0},
+      {"moving_objects", s.has_movers() ? s.moving_objects : 0},
       {"loop_revisit", s.scenario == SynthScenario::loop ? s.loop_revisit : 0.0},
       {"texel_size", s.texel_size},
       {"edge_supersampling", s.edge_supersampling},

@@ -190,14 +190,61 @@ void draw_shapes(cv::Mat& image, double texel_size, std::uint64_t key) {
   }
 }
 
-}  // namespace
-
-cv::Mat generate_procedural_texture(const ProceduralTextureSpec& spec) {
+cv::Size texture_size(const ProceduralTextureSpec& spec) {
   if (!(spec.width > 0.0 && spec.height > 0.0 && spec.texel_size > 0.0)) {
     throw Error("synth texture: width, height and texel_size must be positive");
   }
-  const cv::Size size(static_cast<int>(std::ceil(spec.width / spec.texel_size)) + 1,
-                      static_cast<int>(std::ceil(spec.height / spec.texel_size)) + 1);
+  return {static_cast<int>(std::ceil(spec.width / spec.texel_size)) + 1,
+          static_cast<int>(std::ceil(spec.height / spec.texel_size)) + 1};
+}
+
+}  // namespace
+
+cv::Mat generate_plain_texture(const ProceduralTextureSpec& spec) {
+  const cv::Size size = texture_size(spec);
+  RandomStream random(derive_key(spec.key, 0));
+  const cv::Vec3f colour =
+      hsv_colour(random.uniform(), random.uniform(0.1, 0.4), random.uniform(0.6, 0.85));
+  // +-2 % shading over metres: a few grey levels, no corners.
+  const cv::Mat shading =
+      fractal_noise(size, spec.texel_size, derive_key(spec.key, 1), {{1.5, 1.0}, {0.7, 0.5}});
+  cv::Mat image(size, CV_8UC3);
+  for (int r = 0; r < size.height; ++r) {
+    const auto* shade_row = shading.ptr<float>(r);
+    auto* out = image.ptr<cv::Vec3b>(r);
+    for (int c = 0; c < size.width; ++c) {
+      const float light = 1.0F + 0.02F * shade_row[c];
+      for (int k = 0; k < 3; ++k) {
+        out[c][k] = cv::saturate_cast<std::uint8_t>(colour[k] * light * 255.0F);
+      }
+    }
+  }
+  // Bands 3..8 cm wide, a fifth to four fifths across: two or three along u, one or two along v.
+  const double metre = 1.0 / spec.texel_size;
+  const auto band = [&](bool along_u) {
+    const double extent = along_u ? size.height : size.width;
+    const double centre = random.uniform(0.2, 0.8) * extent;
+    const double half_width = 0.5 * random.uniform(0.03, 0.08) * metre;
+    const cv::Scalar dark = random_colour(random, 0.08, 0.3);
+    const cv::Point from = along_u ? to_draw_point(-1.0, centre - half_width)
+                                   : to_draw_point(centre - half_width, -1.0);
+    const cv::Point to = along_u ? to_draw_point(size.width + 1.0, centre + half_width)
+                                 : to_draw_point(centre + half_width, size.height + 1.0);
+    cv::rectangle(image, from, to, dark, cv::FILLED, cv::LINE_AA, kDrawShift);
+  };
+  const int along_u = random.uniform_int(2, 3);
+  const int along_v = random.uniform_int(1, 2);
+  for (int i = 0; i < along_u; ++i) {
+    band(true);
+  }
+  for (int i = 0; i < along_v; ++i) {
+    band(false);
+  }
+  return image;
+}
+
+cv::Mat generate_procedural_texture(const ProceduralTextureSpec& spec) {
+  const cv::Size size = texture_size(spec);
   RandomStream random(derive_key(spec.key, 0));
 
   // Luminance detail: roughly equal energy per octave down to 1.25 cm, then tapering, so

@@ -21,4 +21,11 @@ struct ProceduralTextureSpec {
 // texel (i, j) centred at surface point (i, j) * texel_size.
 cv::Mat generate_procedural_texture(const ProceduralTextureSpec& spec);
 
+// A weakly textured surface with strong straight edges (the weak_texture scenario): one flat
+// colour with faint, smooth shading (a few grey levels, below any FAST threshold), crossed by
+// a few bold dark bands that run the whole length or height of the surface, like skirting,
+// rails and panel joints. Corners exist only where bands cross or meet the surface's border.
+// Same size and layout as generate_procedural_texture.
+cv::Mat generate_plain_texture(const ProceduralTextureSpec& spec);
+
 }  // namespace stillslam::synth

@@ -171,7 +171,7 @@ Scene Scene::build(const SynthSettings& settings, const RoomLayout& layout) {
   room.motion.centre = {0.0, 0.0, 0.5 * layout.size.z()};
   solids.push_back(room);
   add_static_boxes(solids, settings, layout);
-  if (settings.scenario == SynthScenario::dynamic) {
+  if (settings.has_movers()) {
     add_moving_objects(solids, settings, layout);
   }
 
@@ -180,20 +180,25 @@ Scene Scene::build(const SynthSettings& settings, const RoomLayout& layout) {
   struct FaceJob {
     Eigen::Vector2d size;
     std::uint64_t key;
+    bool plain;
   };
+  const bool plain_room = settings.scenario == SynthScenario::weak_texture;
   std::vector<FaceJob> jobs;
   for (std::size_t index = 0; index < solids.size(); ++index) {
     solids[index].first_texture = static_cast<int>(jobs.size());
     for (int face = 0; face < solids[index].face_count(); ++face) {
       jobs.push_back({solids[index].face_size(face),
-                      derive_key(derive_key(settings.seed, kTextureStream), index * 16 + face)});
+                      derive_key(derive_key(settings.seed, kTextureStream), index * 16 + face),
+                      plain_room && solids[index].kind == SolidKind::room});
     }
   }
   std::vector<MipmappedTexture> textures(jobs.size());
   tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t job) {
     const ProceduralTextureSpec spec{jobs[job].size.x(), jobs[job].size.y(), settings.texel_size,
                                      jobs[job].key};
-    textures[job] = MipmappedTexture(generate_procedural_texture(spec), settings.texel_size);
+    textures[job] = MipmappedTexture(
+        jobs[job].plain ? generate_plain_texture(spec) : generate_procedural_texture(spec),
+        settings.texel_size);
   });
   return {std::move(solids), std::move(textures), layout};
 }

@@ -28,19 +28,21 @@ std::string_view to_string(SynthScenario scenario) {
       return "dynamic";
     case SynthScenario::loop:
       return "loop";
+    case SynthScenario::weak_texture:
+      return "weak_texture";
   }
   return "unknown";
 }
 
 SynthScenario parse_scenario(std::string_view name) {
-  for (const auto scenario :
-       {SynthScenario::static_scene, SynthScenario::dynamic, SynthScenario::loop}) {
+  for (const auto scenario : {SynthScenario::static_scene, SynthScenario::dynamic,
+                              SynthScenario::loop, SynthScenario::weak_texture}) {
     if (name == to_string(scenario)) {
       return scenario;
     }
   }
   throw Error("synth settings: scenario '" + std::string(name) +
-              "' is unknown (expected static, dynamic or loop)");
+              "' is unknown (expected static, dynamic, loop or weak_texture)");
 }
 
 void SynthSettings::validate() const {

@@ -14,9 +14,13 @@ enum class SynthScenario {
   static_scene,  // "static": nothing moves but the camera
   dynamic,       // "dynamic": people-like cylinders and a cart walk across the view
   loop,          // "loop": static room, the camera circles it once and revisits its start
+  // "weak_texture": the dynamic scenario's movers in a room whose walls, floor and ceiling are
+  // plain with a few bold straight bands (generate_plain_texture): few corners, strong lines.
+  // The static boxes keep their rich texture, so the map can start and relocalise there.
+  weak_texture,
 };
 
-// "static", "dynamic" or "loop".
+// "static", "dynamic", "loop" or "weak_texture".
 std::string_view to_string(SynthScenario scenario);
 // Inverse of to_string; throws stillslam::Error naming the value for anything else.
 SynthScenario parse_scenario(std::string_view name);
@@ -50,7 +54,7 @@ struct SynthSettings {
   double max_depth = 7.0;           // m: farther hits are stored as 0 (the room fits inside)
   double start_timestamp = 1000.0;  // s: timestamp of frame 0; frame k is at start + k / fps
   int static_boxes = 6;             // boxes standing along the short walls (some may not fit)
-  int moving_objects = 3;           // used by the dynamic scenario only, 0..3
+  int moving_objects = 3;           // used by the dynamic and weak_texture scenarios, 0..3
   // Loop scenario only: the fraction of a revolution the camera goes on after it is back at
   // its start, retracing the first part of the path (0..1). A revisit that long spans several
   // keyframes, as a loop detector that wants consecutive consistent candidates needs; 0 ends
@@ -70,6 +74,11 @@ struct SynthSettings {
   [[nodiscard]] SynthSettings with_image_size(int new_width, int new_height) const;
   // Duration covered by the frames, frames / fps seconds.
   [[nodiscard]] double duration() const { return frames / fps; }
+  // Whether the scenario has people and a cart moving (dynamic, weak_texture).
+  [[nodiscard]] bool has_movers() const {
+    return (scenario == SynthScenario::dynamic || scenario == SynthScenario::weak_texture) &&
+           moving_objects > 0;
+  }
 };
 
 }  // namespace stillslam::synth
