@@ -38,6 +38,14 @@ struct EnhancementReport {
   double kernel_px = 0.0;  // the longest predicted blur of its tiles (0 without a motion)
 };
 
+// A frame's line segments (trackers with line features): extracted outside the dynamic mask,
+// matched to line landmarks, and accepted by the pose solve.
+struct LineCounts {
+  int extracted = 0;
+  int matched = 0;
+  int inliers = 0;
+};
+
 struct TrackingResult {
   TrackingState state = TrackingState::not_initialised;
   std::optional<SE3> pose;  // T_world_camera, when the tracker has one for this frame
@@ -46,6 +54,7 @@ struct TrackingResult {
   std::vector<StageTime> stage_times;
   std::optional<KeypointRejection> rejection;    // when the tracker rejects dynamic keypoints
   std::optional<EnhancementReport> enhancement;  // when the tracker measures blur
+  std::optional<LineCounts> lines;               // when the tracker uses line features
 };
 
 class RgbdTracker {

@@ -13,6 +13,7 @@
 #include "stillslam/camera/pinhole_camera.hpp"
 #include "stillslam/dynamics/dynamics_settings.hpp"
 #include "stillslam/enhance/enhance_settings.hpp"
+#include "stillslam/features/line_settings.hpp"
 #include "stillslam/features/orb_settings.hpp"
 #include "stillslam/features/stereo_matcher.hpp"
 #include "stillslam/semantics/class_policy.hpp"
@@ -118,6 +119,7 @@ struct Settings {
   InstanceMaskSettings masks;
   DynamicsSettings dynamics;  // Dynamics.*
   DeblurSettings enhance;     // Enhance.*: image enhancement before tracking
+  LineSettings lines;         // Lines.*: line features (YPL-SLAM), off by default
 
   std::filesystem::path source_file;  // empty when built from defaults
   // Primary names (see describe()) of the keys that the file or an override set; every other

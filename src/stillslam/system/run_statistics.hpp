@@ -27,6 +27,7 @@ struct FrameRecord {
   bool dynamic_frame = false;
   std::optional<KeypointConfusion> confusion;
   std::optional<EnhancementReport> enhancement;  // blur and deblurring, when measured
+  std::optional<LineCounts> lines;  // when the tracker uses line features
 };
 
 struct TimingSummary {
