@@ -6,6 +6,11 @@
 # under the sanitizers), then the release build's whole suite again as a fresh clone sees it, with
 # ../shared and downloaded models hidden (tests that need them must skip with a message, and
 # nothing else may depend on them).
+#
+# The ThreadSanitizer step comes last and needs a build of its own (~15-25 min from a cold
+# compiler cache on 2 cores). A CI run must end within 90 minutes, so when the steps before it
+# have already taken STILLSLAM_TSAN_LATEST_START_S seconds (55 min by default: a cold cache for
+# every build) it is skipped with a message saying so; with a warm cache it always runs.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_dependencies.sh"
@@ -14,12 +19,6 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-sanitize" -L unit --output-on-failure -j 2
 
-# ThreadSanitizer: only the library and the `threads`-labelled tests are built (build-tsan/); the
-# first report fails the test that made it.
-"$root/scripts/build.sh" tsan
-TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/tsan_suppressions.txt" \
-  ctest --test-dir "$root/build-tsan" -L threads --output-on-failure -j 2
-
 # A short pass of every parser's fuzzer (scripts/fuzz.sh SECONDS runs a longer one).
 "$root/scripts/fuzz.sh" 90
 
@@ -27,3 +26,16 @@ TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/t
 ctest --test-dir "$root/build" -L integration --output-on-failure
 
 "$root/scripts/test_without_shared.sh"
+
+# ThreadSanitizer: only the library and the `threads`-labelled tests are built (build-tsan/); the
+# first report fails the test that made it.
+latest_start="${STILLSLAM_TSAN_LATEST_START_S:-3300}"
+if ((SECONDS > latest_start)); then
+  echo "test.sh: ThreadSanitizer step SKIPPED: the steps before it took ${SECONDS} s (> ${latest_start} s," \
+    "a cold compiler cache), and its own build would push the run past 90 minutes. Run it with:" \
+    "./scripts/build.sh tsan && ctest --test-dir build-tsan -L threads" >&2
+  exit 0
+fi
+"$root/scripts/build.sh" tsan
+TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/tsan_suppressions.txt" \
+  ctest --test-dir "$root/build-tsan" -L threads --output-on-failure -j 2

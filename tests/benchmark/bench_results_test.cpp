@@ -65,10 +65,11 @@ TEST(BenchResults, RowsHoldTheRunsOwnFigures) {
   EXPECT_EQ(row.dynamic_precision, 0.86);
 
   const std::string table = bench_markdown({row});
-  EXPECT_NE(table.find("| bonn-combined | bonn_crowd | auto | combined | real time | 0.0228 | "
-                       "0.0200 | 0.0180 | 0.0100 | 0.0224 | 0.705 | 31.2 | 400 | 2 | 0.970 | "
-                       "0.860 |"),
-            std::string::npos)
+  EXPECT_NE(
+      table.find("| bonn-combined | bonn_crowd | auto | slam | combined | real time | 0.0228 | "
+                 "0.0200 | 0.0180 | 0.0100 | 0.0224 | 0.705 | 31.2 | 400 | 2 | 0.970 | "
+                 "0.860 |"),
+      std::string::npos)
       << table;
   // The speed table: stages in the order a frame meets them, later ones after.
   EXPECT_NE(table.find("| job | run | fps | features ms (median / p95) | track_total ms (median / "
@@ -95,7 +96,7 @@ TEST(BenchResults, AJobThatDidNotFinishSaysWhy) {
   EXPECT_NE(failed.problem.find("stillslam: error: /seq/rgb.txt: no such file"), std::string::npos);
   const auto pending = read_bench_row(root.path(), "pending", std::nullopt);
   EXPECT_NE(pending.problem.find("has not run"), std::string::npos);
-  EXPECT_NE(bench_markdown({failed}).find("| broken |  | | | failed: stillslam: error:"),
+  EXPECT_NE(bench_markdown({failed}).find("| broken |  | | | | failed: stillslam: error:"),
             std::string::npos);
 }
 

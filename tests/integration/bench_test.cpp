@@ -55,7 +55,8 @@ TEST(BenchCommand, ReproducesWhatRunGivesAndCollectsTheTables) {
   EXPECT_FALSE(failed["complete"].get<bool>());
   EXPECT_NE(failed["problem"].get<std::string>().find("no_such_sequence"), std::string::npos);
   const std::string markdown = read_text(out / "bench.md");
-  EXPECT_NE(markdown.find("| room-none | room | auto | none | deterministic | "), std::string::npos)
+  EXPECT_NE(markdown.find("| room-none | room | auto | slam | none | deterministic | "),
+            std::string::npos)
       << markdown;
 
   // --list: the same run command, one per line, for other machines to run.

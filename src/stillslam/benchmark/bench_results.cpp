@@ -187,7 +187,10 @@ BenchRow bench_row_from_json(BenchRow row, const json& stats,
   }
   row.tracker = value_or(run, "tracker", std::string());
   row.deterministic = value_or(run, "deterministic", row.deterministic);
-  row.strategy = value_or(settings, "Dynamics.strategy", std::string());
+  // The strategy belongs to the SLAM tracker; the odometry baseline has none.
+  if (row.tracker.empty() || row.tracker == "slam") {
+    row.strategy = value_or(settings, "Dynamics.strategy", std::string());
+  }
   row.frames = value_or<std::size_t>(summary, "frames", 0);
   row.tracked = value_or<std::size_t>(summary, "tracked", 0);
   row.lost = value_or<std::size_t>(summary, "lost", 0);
@@ -278,13 +281,14 @@ std::string bench_markdown(const std::vector<BenchRow>& rows) {
     }
   }
   std::string table = fmt::format(
-      "| job | sequence | mode | strategy | run | ATE RMSE (m) | ATE mean | ATE median | ATE std | "
+      "| job | sequence | mode | tracker | strategy | run | ATE RMSE (m) | ATE mean | ATE median | "
+      "ATE std | "
       "RPE trans. RMSE (m / {0}) | RPE rot. RMSE (° / {0}) | fps | frames | lost |{1}\n"
-      "|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|{2}\n",
+      "|---|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|{2}\n",
       rpe_per, scored ? " dyn. recall | dyn. precision |" : "", scored ? "---:|---:|" : "");
   for (const auto& row : rows) {
     if (!row.complete) {
-      table += fmt::format("| {} | {} | | | failed: {} |||||||||{}\n", row.name, row.sequence,
+      table += fmt::format("| {} | {} | | | | failed: {} |||||||||{}\n", row.name, row.sequence,
                            row.problem, scored ? "||" : "");
       continue;
     }
@@ -293,9 +297,9 @@ std::string bench_markdown(const std::vector<BenchRow>& rows) {
       return summary ? fixed((*summary).*field, digits) : std::string("–");
     };
     table += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.1f} | {} | {} |", row.name,
-        row.sequence, row.mode.empty() ? "auto" : row.mode,
-        row.strategy.empty() ? "–" : row.strategy,
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.1f} | {} | {} |",
+        row.name, row.sequence, row.mode.empty() ? "auto" : row.mode,
+        row.tracker.empty() ? "–" : row.tracker, row.strategy.empty() ? "–" : row.strategy,
         row.deterministic ? "deterministic" : "real time", part(row.ate, &ErrorSummary::rmse, 4),
         part(row.ate, &ErrorSummary::mean, 4), part(row.ate, &ErrorSummary::median, 4),
         part(row.ate, &ErrorSummary::std, 4), part(row.rpe_translation, &ErrorSummary::rmse, 4),
