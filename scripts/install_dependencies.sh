@@ -8,7 +8,8 @@ packages=(
   libeigen3-dev libceres-dev
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
-  python3 python3-numpy python3-opencv
+  python3 python3-numpy python3-opencv python3-onnx
+  libcpp-httplib-dev libjs-three chromium liboctomap-dev
 )
 
 missing=()
