@@ -68,8 +68,9 @@ void add_synth_command(CLI::App& app) {
       "synth", "Write a synthetic RGB-D sequence (TUM layout, ground truth, moving-object masks)");
   command->add_option("--out", options->out, "Output folder (replaced if it is an earlier output)")
       ->required();
-  command->add_option("--scenario", options->scenario, "static, dynamic, loop or weak_texture")
-      ->check(CLI::IsMember({"static", "dynamic", "loop", "weak_texture"}))
+  command
+      ->add_option("--scenario", options->scenario, "static, dynamic, loop, weak_texture or crowd")
+      ->check(CLI::IsMember({"static", "dynamic", "loop", "weak_texture", "crowd"}))
       ->capture_default_str();
   command->add_option("--frames", options->settings.frames, "Number of frames")
       ->check(CLI::PositiveNumber)

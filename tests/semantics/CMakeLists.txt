@@ -1,5 +1,6 @@
 stillslam_add_test(semantics_tests unit
   class_policy_test.cpp
+  depth_segments_test.cpp
   decoders_test.cpp
   detection_provider_test.cpp
   detect_command_test.cpp

@@ -238,6 +238,49 @@ TEST(CameraPath, StaysInFreeSpaceAndMovesLikeAHandHeldCamera) {
   }
 }
 
+TEST(CrowdScenario, AddsThreePeopleCrossingInFrontOfTheCameraToTheDynamicMovers) {
+  SynthSettings dynamic;
+  dynamic.texel_size = 0.05;  // the solids do not depend on the textures
+  SynthSettings crowd = dynamic;
+  crowd.scenario = SynthScenario::crowd;
+  const Scene dynamic_scene = Scene::build(dynamic.with_image_size(16, 12));
+  const Scene crowd_scene = Scene::build(crowd.with_image_size(16, 12));
+  const auto movers = [](const Scene& scene) {
+    std::vector<const Solid*> found;
+    for (const Solid& solid : scene.solids()) {
+      if (solid.dynamic) {
+        found.push_back(&solid);
+      }
+    }
+    return found;
+  };
+  const auto dynamic_movers = movers(dynamic_scene);
+  const auto crowd_movers = movers(crowd_scene);
+  ASSERT_EQ(crowd_movers.size(), dynamic_movers.size() + 3);
+  for (std::size_t index = 0; index < dynamic_movers.size(); ++index) {
+    EXPECT_EQ(crowd_movers[index]->name, dynamic_movers[index]->name);
+    EXPECT_TRUE(crowd_movers[index]->motion.pose_at(2.5).matrix().isApprox(
+        dynamic_movers[index]->motion.pose_at(2.5).matrix()));
+  }
+  // The crossers walk along x between the camera's region and the boxes: they come close to
+  // the camera (closer than the other scenarios' 0.45 m) but never into it.
+  const CameraPath path(crowd, crowd_scene.layout());
+  double worst_clearance = 1e9;
+  double closest_crosser = 1e9;
+  for (int frame = 0; frame < crowd.frames; ++frame) {
+    const double time = frame / crowd.fps;
+    const Eigen::Vector3d camera = path.pose_at(time).translation();
+    worst_clearance = std::min(worst_clearance, crowd_scene.clearance(camera, time));
+    for (std::size_t index = dynamic_movers.size(); index < crowd_movers.size(); ++index) {
+      const Eigen::Vector3d local = crowd_movers[index]->motion.pose_at(time).inverse() * camera;
+      closest_crosser =
+          std::min(closest_crosser, crowd_movers[index]->local_signed_distance(local));
+    }
+  }
+  EXPECT_GE(worst_clearance, 0.2);
+  EXPECT_LT(closest_crosser, 0.6);
+}
+
 TEST(SyntheticSequence, ViewsSeeSurfacesAtKinectDistances) {
   for (const auto scenario :
        {SynthScenario::static_scene, SynthScenario::dynamic, SynthScenario::loop}) {

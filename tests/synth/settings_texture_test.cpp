@@ -13,8 +13,9 @@ namespace stillslam::synth {
 namespace {
 
 TEST(SynthSettings, ScenarioNamesRoundTripAndUnknownNamesAreErrors) {
-  for (const auto scenario : {SynthScenario::static_scene, SynthScenario::dynamic,
-                              SynthScenario::loop, SynthScenario::weak_texture}) {
+  for (const auto scenario :
+       {SynthScenario::static_scene, SynthScenario::dynamic, SynthScenario::loop,
+        SynthScenario::weak_texture, SynthScenario::crowd}) {
     EXPECT_EQ(parse_scenario(to_string(scenario)), scenario);
   }
   EXPECT_THROW(parse_scenario("sideways"), Error);

@@ -155,11 +155,14 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
   return outcome;
 }
 
-std::unique_ptr<ObjectDetector> make_detector_for(const DynamicRejectionSettings& settings) {
+std::unique_ptr<FrameObjectDetector> make_detector_for(const DynamicRejectionSettings& settings) {
   if (settings.dynamics.strategy == DynamicStrategy::none) {
     return nullptr;
   }
-  return make_detector(settings.detector);
+  if (settings.detector.model == kDepthSegmentsModel) {
+    return std::make_unique<DepthSegmentDetector>(settings.masks.segments);
+  }
+  return std::make_unique<MaskedDetector>(make_detector(settings.detector), settings.masks);
 }
 
 }  // namespace stillslam

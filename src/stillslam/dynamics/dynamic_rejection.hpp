@@ -85,8 +85,9 @@ class DynamicRejection {
   std::vector<double> recent_seen_;  // per detection of recent_: when the detector saw it
 };
 
-// The detector the settings name when the strategy needs one, else null.
-[[nodiscard]] std::unique_ptr<ObjectDetector> make_detector_for(
+// The detector the settings name when the strategy needs one, else null: the network with its
+// instance masks, or with Semantics.model=depth_segments the depth proposals.
+[[nodiscard]] std::unique_ptr<FrameObjectDetector> make_detector_for(
     const DynamicRejectionSettings& settings);
 
 }  // namespace stillslam

@@ -14,7 +14,8 @@ target_sources(stillslam PRIVATE
   nms.cpp
   object_detector.cpp
   portrait_segmenter.cpp
-  sha256.cpp)
+  sha256.cpp
+  depth_segments.cpp)
 # default_models_dir() looks for models relative to the repository the binary was built from.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/model_registry.cpp
   TARGET_DIRECTORY stillslam PROPERTIES

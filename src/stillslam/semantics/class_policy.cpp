@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "stillslam/semantics/coco_classes.hpp"
+#include "stillslam/semantics/depth_segments.hpp"
 #include "stillslam/util/error.hpp"
 
 namespace stillslam {
@@ -126,6 +127,9 @@ ClassPolicy ClassPolicy::ypl() {
                    "clock",          "vase",       "scissors",    "teddy bear",    "hair drier",
                    "toothbrush"},
           potential);
+  // Not COCO: an object-sized surface cut from the depth (Semantics.model=depth_segments). It
+  // may be anything, so like a chair its region's epipolar test (eq. 4) decides.
+  add_all(policy, {kDepthSegmentClass}, potential);
   // "computer screens, cabinets, windows, etc.": COCO has screens and fixed furniture.
   add_all(policy,
           {"tvmonitor", "bench", "sofa", "pottedplant", "bed", "diningtable", "toilet", "microwave",

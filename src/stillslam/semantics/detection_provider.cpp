@@ -23,21 +23,39 @@ DetectedFrame MaskedDetector::detect(const DetectionFrame& frame, double& detect
   return result;
 }
 
-InlineDetection::InlineDetection(std::unique_ptr<ObjectDetector> detector,
-                                 InstanceMaskSettings masks)
-    : detector_(std::move(detector), std::move(masks)) {}
-
-FrameDetections InlineDetection::detections_for(const DetectionFrame& frame) {
-  FrameDetections result;
-  result.newest = detector_.detect(frame, result.detect_ms, result.masks_ms);
+DetectedFrame DepthSegmentDetector::detect(const DetectionFrame& frame, double& detect_ms,
+                                           double& masks_ms) {
+  DetectedFrame result;
+  Stopwatch clock;
+  result.detections = propose_depth_segments(frame.depth, settings_);
+  detect_ms = clock.elapsed_ms();
+  masks_ms = 0.0;  // each proposal comes with its mask
+  result.timestamp = frame.timestamp;
+  result.depth = frame.depth;
   return result;
 }
 
+InlineDetection::InlineDetection(std::unique_ptr<FrameObjectDetector> detector)
+    : detector_(std::move(detector)) {}
+
+InlineDetection::InlineDetection(std::unique_ptr<ObjectDetector> detector,
+                                 InstanceMaskSettings masks)
+    : InlineDetection(std::make_unique<MaskedDetector>(std::move(detector), std::move(masks))) {}
+
+FrameDetections InlineDetection::detections_for(const DetectionFrame& frame) {
+  FrameDetections result;
+  result.newest = detector_->detect(frame, result.detect_ms, result.masks_ms);
+  return result;
+}
+
+ThreadedDetection::ThreadedDetection(std::unique_ptr<FrameObjectDetector> detector,
+                                     double wait_budget_ms)
+    : detector_(std::move(detector)), wait_budget_ms_(wait_budget_ms), worker_([this] { run(); }) {}
+
 ThreadedDetection::ThreadedDetection(std::unique_ptr<ObjectDetector> detector,
                                      InstanceMaskSettings masks, double wait_budget_ms)
-    : detector_(std::move(detector), std::move(masks)),
-      wait_budget_ms_(wait_budget_ms),
-      worker_([this] { run(); }) {}
+    : ThreadedDetection(std::make_unique<MaskedDetector>(std::move(detector), std::move(masks)),
+                        wait_budget_ms) {}
 
 ThreadedDetection::~ThreadedDetection() {
   {
@@ -60,7 +78,7 @@ void ThreadedDetection::run() {
     busy_ = true;
     lock.unlock();
     Published published;
-    published.frame = detector_.detect(frame, published.detect_ms, published.masks_ms);
+    published.frame = detector_->detect(frame, published.detect_ms, published.masks_ms);
     lock.lock();
     busy_ = false;
     const double spent = published.detect_ms + published.masks_ms;

@@ -17,6 +17,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "stillslam/semantics/depth_segments.hpp"
 #include "stillslam/semantics/detection.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/semantics/object_detector.hpp"
@@ -47,15 +48,38 @@ struct FrameDetections {
   double masks_ms = 0.0;   // the masks' time on the caller's thread (inline detection only)
 };
 
-// The network, then the instance masks on the same frame's depth: what every provider runs.
-class MaskedDetector {
+// What a provider runs on each frame: objects with their instance masks, from that frame.
+class FrameObjectDetector {
+ public:
+  FrameObjectDetector() = default;
+  FrameObjectDetector(const FrameObjectDetector&) = delete;
+  FrameObjectDetector& operator=(const FrameObjectDetector&) = delete;
+  virtual ~FrameObjectDetector() = default;
+  // `detect_ms`: the time finding the objects; `masks_ms`: the time cutting their masks.
+  virtual DetectedFrame detect(const DetectionFrame& frame, double& detect_ms,
+                               double& masks_ms) = 0;
+};
+
+// The network, then the instance masks on the same frame's depth.
+class MaskedDetector final : public FrameObjectDetector {
  public:
   MaskedDetector(std::unique_ptr<ObjectDetector> detector, InstanceMaskSettings masks);
-  DetectedFrame detect(const DetectionFrame& frame, double& detect_ms, double& masks_ms);
+  DetectedFrame detect(const DetectionFrame& frame, double& detect_ms, double& masks_ms) override;
 
  private:
   std::unique_ptr<ObjectDetector> detector_;
   InstanceMaskSettings masks_;
+};
+
+// No network: the frame's depth cut into object-sized surfaces (semantics/depth_segments.hpp),
+// each with its own mask.
+class DepthSegmentDetector final : public FrameObjectDetector {
+ public:
+  explicit DepthSegmentDetector(DepthSegmentSettings settings) : settings_(settings) {}
+  DetectedFrame detect(const DetectionFrame& frame, double& detect_ms, double& masks_ms) override;
+
+ private:
+  DepthSegmentSettings settings_;
 };
 
 class DetectionProvider {
@@ -74,16 +98,18 @@ class DetectionProvider {
 
 class InlineDetection final : public DetectionProvider {
  public:
+  explicit InlineDetection(std::unique_ptr<FrameObjectDetector> detector);
   InlineDetection(std::unique_ptr<ObjectDetector> detector, InstanceMaskSettings masks);
   void submit(const DetectionFrame&) override {}
   FrameDetections detections_for(const DetectionFrame& frame) override;
 
  private:
-  MaskedDetector detector_;
+  std::unique_ptr<FrameObjectDetector> detector_;
 };
 
 class ThreadedDetection final : public DetectionProvider {
  public:
+  ThreadedDetection(std::unique_ptr<FrameObjectDetector> detector, double wait_budget_ms);
   ThreadedDetection(std::unique_ptr<ObjectDetector> detector, InstanceMaskSettings masks,
                     double wait_budget_ms);
   ~ThreadedDetection() override;
@@ -102,7 +128,7 @@ class ThreadedDetection final : public DetectionProvider {
   void run();
   void submit_locked(const DetectionFrame& frame);
 
-  MaskedDetector detector_;
+  std::unique_ptr<FrameObjectDetector> detector_;
   double wait_budget_ms_;
   std::mutex mutex_;
   std::condition_variable changed_;

@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "stillslam/semantics/depth_segments.hpp"
 #include "stillslam/semantics/detection.hpp"
 #include "stillslam/semantics/mask_growth.hpp"
 
@@ -65,7 +66,8 @@ struct InstanceMaskSettings {
   bool depth_masks = true;  // segment box-only detections from depth (RGB-D)
   DepthMaskSettings depth;
   MaskFusionSettings fusion;
-  MaskGrowthSettings growth;  // depth-layer masks past their boxes (after eq. 4)
+  MaskGrowthSettings growth;      // depth-layer masks past their boxes (after eq. 4)
+  DepthSegmentSettings segments;  // the objects themselves with Semantics.model=depth_segments
 };
 
 // Box-local CV_8U mask (255 = object) of the dominant near depth layer inside `roi` of `depth`

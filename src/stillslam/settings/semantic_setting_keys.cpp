@@ -4,6 +4,7 @@
 #include <string>
 
 #include "stillslam/semantics/coco_classes.hpp"
+#include "stillslam/semantics/depth_segments.hpp"
 #include "stillslam/settings/setting_key_builders.hpp"
 #include "stillslam/util/error.hpp"
 
@@ -131,7 +132,7 @@ std::vector<SettingKey> semantic_setting_keys() {
   keys.push_back(text_key(
       "Semantics.model",
       "object detector model (stillslam detect --list-models), default "
-      "yolox_nano",
+      "yolox_nano; depth_segments = no network, object-sized surfaces cut from the depth",
       [](auto& s) -> auto& { return s.detector.model; }));
   keys.push_back(real_key(
       "Semantics.nmsThreshold", {}, "per-class NMS IoU, in [0, 1]", kUnitInterval,
@@ -185,10 +186,29 @@ std::vector<SettingKey> semantic_setting_keys() {
       "> 0: a depth-layer mask keeps what its core reaches over one surface (neighbouring "
       "depths within this share of the depth); 0 = anything in the depth band, >= 0",
       kNonNegativeReal, [](auto& s) -> auto& { return s.masks.depth.surface_step_relative; }));
+  keys.push_back(real_key(
+      "Semantics.segmentJump", {},
+      "depth_segments: neighbours whose depths differ by more than this share are two "
+      "surfaces, > 0",
+      kPositive, [](auto& s) -> auto& { return s.masks.segments.jump_relative; }));
+  keys.push_back(real_key(
+      "Semantics.segmentCrease", {},
+      "depth_segments: change of the inverse depth's relative gradient (1/px) that is a crease "
+      "between two planes, > 0",
+      kPositive, [](auto& s) -> auto& { return s.masks.segments.crease_relative_gradient; }));
+  keys.push_back(real_key(
+      "Semantics.segmentMinArea", {},
+      "depth_segments: smallest surface proposed as an object, share of the image, in [0, 1]",
+      kUnitInterval, [](auto& s) -> auto& { return s.masks.segments.min_area_share; }));
+  keys.push_back(real_key(
+      "Semantics.segmentMaxArea", {},
+      "depth_segments: largest surface proposed as an object, share of the image, in [0, 1]",
+      kUnitInterval, [](auto& s) -> auto& { return s.masks.segments.max_area_share; }));
   keys.push_back(policy_key());
   for (std::string_view name : coco_class_names()) {
     keys.push_back(class_key(name));
   }
+  keys.push_back(class_key(kDepthSegmentClass));  // what Semantics.model=depth_segments finds
   return keys;
 }
 

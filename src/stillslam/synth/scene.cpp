@@ -16,6 +16,7 @@ namespace {
 // Labels of the independent random streams derived from the seed.
 constexpr std::uint64_t kBoxStream = 101;
 constexpr std::uint64_t kMoverStream = 202;
+constexpr std::uint64_t kCrossingStream = 203;
 constexpr std::uint64_t kTextureStream = 303;
 
 Eigen::Quaterniond yaw_rotation(double yaw) {
@@ -101,17 +102,43 @@ void add_static_boxes(std::vector<Solid>& solids, const SynthSettings& settings,
   }
 }
 
-// People-like cylinders walking to and fro along the inner lanes and a cart on an outer lane.
+// A person-like cylinder walking to and fro through `centre` along `direction` over
+// +-amplitude at a peak speed of 0.7..1.1 m/s, turning as it walks so its texture moves too.
+Solid walking_person(RandomStream& random, std::string name, const Eigen::Vector3d& centre,
+                     const Eigen::Vector3d& direction, double amplitude) {
+  Solid solid;
+  solid.dynamic = true;
+  const double radius = random.uniform(0.17, 0.2);
+  solid.name = std::move(name);
+  solid.kind = SolidKind::cylinder;
+  solid.cylinder = CylinderShape(radius, random.uniform(1.6, 1.85));
+  solid.motion.centre = centre;
+  solid.motion.amplitude = amplitude;
+  solid.motion.angular_frequency = random.uniform(0.7, 1.1) / amplitude;
+  solid.motion.yaw_amplitude = 0.8;
+  solid.motion.direction = direction;
+  return solid;
+}
+
+void randomise_phases(RandomStream& random, Solid& solid) {
+  solid.motion.phase = random.uniform(0.0, 2.0 * std::numbers::pi);
+  solid.motion.yaw = random.uniform(-std::numbers::pi, std::numbers::pi);
+  solid.motion.yaw_angular_frequency = random.uniform(0.3, 0.6);
+  solid.motion.yaw_phase = random.uniform(0.0, 2.0 * std::numbers::pi);
+}
+
+// People-like cylinders walking to and fro along the inner lanes and a cart on an outer lane;
+// in the crowd scenario three more people crossing in front of the camera's region.
 void add_moving_objects(std::vector<Solid>& solids, const SynthSettings& settings,
                         const RoomLayout& layout) {
   RandomStream random(derive_key(settings.seed, kMoverStream));
   const double side = random.sign();
   for (int index = 0; index < settings.moving_objects; ++index) {
     Solid solid;
-    solid.dynamic = true;
     const bool cart = index == 2;
     if (cart) {
       const Eigen::Vector3d half(0.18, 0.25, random.uniform(0.3, 0.45));
+      solid.dynamic = true;
       solid.name = "cart";
       solid.kind = SolidKind::box;
       solid.box = BoxShape(half);
@@ -119,23 +146,27 @@ void add_moving_objects(std::vector<Solid>& solids, const SynthSettings& setting
       solid.motion.amplitude = layout.lane_half_length - half.y();
       solid.motion.angular_frequency = random.uniform(0.4, 0.6) / solid.motion.amplitude;
       solid.motion.yaw_amplitude = 0.15;
+      solid.motion.direction = Eigen::Vector3d::UnitY();
     } else {
-      const double radius = random.uniform(0.17, 0.2);
-      solid.name = "person " + std::to_string(index);
-      solid.kind = SolidKind::cylinder;
-      solid.cylinder = CylinderShape(radius, random.uniform(1.6, 1.85));
       const double lane_side = index == 0 ? side : -side;
-      solid.motion.centre = {lane_side * layout.inner_lane_abs_x, 0.0, 0.0};
-      solid.motion.amplitude = layout.lane_half_length;
-      // Peak walking speed 0.7..1.1 m/s.
-      solid.motion.angular_frequency = random.uniform(0.7, 1.1) / solid.motion.amplitude;
-      solid.motion.yaw_amplitude = 0.8;  // turns while walking, so its texture moves too
+      solid = walking_person(random, "person " + std::to_string(index),
+                             {lane_side * layout.inner_lane_abs_x, 0.0, 0.0},
+                             Eigen::Vector3d::UnitY(), layout.lane_half_length);
     }
-    solid.motion.direction = Eigen::Vector3d::UnitY();
-    solid.motion.phase = random.uniform(0.0, 2.0 * std::numbers::pi);
-    solid.motion.yaw = random.uniform(-std::numbers::pi, std::numbers::pi);
-    solid.motion.yaw_angular_frequency = random.uniform(0.3, 0.6);
-    solid.motion.yaw_phase = random.uniform(0.0, 2.0 * std::numbers::pi);
+    randomise_phases(random, solid);
+    solids.push_back(solid);
+  }
+  if (settings.scenario != SynthScenario::crowd) {
+    return;
+  }
+  // A stream of its own, so the crowd's first movers are the dynamic scenario's.
+  RandomStream crossing(derive_key(settings.seed, kCrossingStream));
+  for (int index = 0; index < 3; ++index) {
+    const double lane_y = (index == 1 ? -side : side) * layout.crossing_lane_abs_y;
+    Solid solid =
+        walking_person(crossing, "crossing person " + std::to_string(index), {0.0, lane_y, 0.0},
+                       Eigen::Vector3d::UnitX(), layout.crossing_half_length);
+    randomise_phases(crossing, solid);
     solids.push_back(solid);
   }
 }

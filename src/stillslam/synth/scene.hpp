@@ -23,6 +23,8 @@ struct RoomLayout {
   double inner_lane_abs_x = 1.25;       // people walk along y at x = +-this
   double outer_lane_abs_x = 1.75;       // the cart rolls along y at x = +-this
   double lane_half_length = 0.9;        // movers stay within |y| <= this (plus their size)
+  double crossing_lane_abs_y = 1.2;     // crowd: people also cross along x at y = +-this
+  double crossing_half_length = 1.3;    // ... within |x| <= this
   // The camera's free region: |x| <= camera_half_x (smaller when people walk), |y| <= ...
   double camera_half_x_static = 0.7;
   double camera_half_x_dynamic = 0.45;

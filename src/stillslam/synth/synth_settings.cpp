@@ -30,19 +30,22 @@ std::string_view to_string(SynthScenario scenario) {
       return "loop";
     case SynthScenario::weak_texture:
       return "weak_texture";
+    case SynthScenario::crowd:
+      return "crowd";
   }
   return "unknown";
 }
 
 SynthScenario parse_scenario(std::string_view name) {
-  for (const auto scenario : {SynthScenario::static_scene, SynthScenario::dynamic,
-                              SynthScenario::loop, SynthScenario::weak_texture}) {
+  for (const auto scenario :
+       {SynthScenario::static_scene, SynthScenario::dynamic, SynthScenario::loop,
+        SynthScenario::weak_texture, SynthScenario::crowd}) {
     if (name == to_string(scenario)) {
       return scenario;
     }
   }
   throw Error("synth settings: scenario '" + std::string(name) +
-              "' is unknown (expected static, dynamic, loop or weak_texture)");
+              "' is unknown (expected static, dynamic, loop, weak_texture or crowd)");
 }
 
 std::string_view to_string(SynthLayout layout) {

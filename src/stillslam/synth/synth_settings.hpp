@@ -18,9 +18,13 @@ enum class SynthScenario {
   // plain with a few bold straight bands (generate_plain_texture): few corners, strong lines.
   // The static boxes keep their rich texture, so the map can start and relocalise there.
   weak_texture,
+  // "crowd": the dynamic scenario's movers and three more people crossing the room on lanes
+  // between the camera's region and the boxes, 0.3..2 m in front of it: movers fill a large
+  // share of the view, as when people walk past a robot (the demo's sequence).
+  crowd,
 };
 
-// "static", "dynamic", "loop" or "weak_texture".
+// "static", "dynamic", "loop", "weak_texture" or "crowd".
 std::string_view to_string(SynthScenario scenario);
 // Inverse of to_string; throws stillslam::Error naming the value for anything else.
 SynthScenario parse_scenario(std::string_view name);
@@ -62,7 +66,7 @@ struct SynthSettings {
   double max_depth = 7.0;           // m: farther hits are stored as 0 (the room fits inside)
   double start_timestamp = 1000.0;  // s: timestamp of frame 0; frame k is at start + k / fps
   int static_boxes = 6;             // boxes standing along the short walls (some may not fit)
-  int moving_objects = 3;           // used by the dynamic and weak_texture scenarios, 0..3
+  int moving_objects = 3;           // used by the dynamic, weak_texture and crowd scenarios, 0..3
   // Loop scenario only: the fraction of a revolution the camera goes on after it is back at
   // its start, retracing the first part of the path (0..1). A revisit that long spans several
   // keyframes, as a loop detector that wants consecutive consistent candidates needs; 0 ends
@@ -85,10 +89,11 @@ struct SynthSettings {
   [[nodiscard]] SynthSettings with_image_size(int new_width, int new_height) const;
   // Duration covered by the frames, frames / fps seconds.
   [[nodiscard]] double duration() const { return frames / fps; }
-  // Whether the scenario has people and a cart moving (dynamic, weak_texture).
+  // Whether the scenario has people and a cart moving (dynamic, weak_texture, crowd).
   [[nodiscard]] bool has_movers() const {
-    return (scenario == SynthScenario::dynamic || scenario == SynthScenario::weak_texture) &&
-           moving_objects > 0;
+    return scenario == SynthScenario::crowd ||
+           ((scenario == SynthScenario::dynamic || scenario == SynthScenario::weak_texture) &&
+            moving_objects > 0);
   }
 };
 

@@ -15,15 +15,15 @@ namespace stillslam {
 namespace {
 
 // Deterministic mode detects inline; real-time mode on the detection thread.
-std::unique_ptr<DetectionProvider> make_detection_provider(std::unique_ptr<ObjectDetector> detector,
-                                                           const SlamSettings& settings) {
+std::unique_ptr<DetectionProvider> make_detection_provider(
+    std::unique_ptr<FrameObjectDetector> detector, const SlamSettings& settings) {
   if (detector == nullptr) {
     return nullptr;
   }
   if (settings.deterministic) {
-    return std::make_unique<InlineDetection>(std::move(detector), settings.rejection.masks);
+    return std::make_unique<InlineDetection>(std::move(detector));
   }
-  return std::make_unique<ThreadedDetection>(std::move(detector), settings.rejection.masks,
+  return std::make_unique<ThreadedDetection>(std::move(detector),
                                              settings.rejection.detector.wait_budget_ms);
 }
 
@@ -45,7 +45,7 @@ std::optional<DepthRegistration> make_depth_registration(const CameraRig& rig) {
 class SlamSystem::Impl {
  public:
   Impl(std::shared_ptr<const CameraRig> rig, std::shared_ptr<const Vocabulary> vocabulary,
-       SlamSettings settings, std::unique_ptr<ObjectDetector> detector)
+       SlamSettings settings, std::unique_ptr<FrameObjectDetector> detector)
       : settings_(for_run_mode(std::move(settings))),
         vocabulary_(std::move(vocabulary)),
         database_(vocabulary_->word_count()),
@@ -260,7 +260,7 @@ class SlamSystem::Impl {
 
 SlamSystem::SlamSystem(std::shared_ptr<const CameraRig> rig,
                        std::shared_ptr<const Vocabulary> vocabulary, SlamSettings settings,
-                       std::unique_ptr<ObjectDetector> detector)
+                       std::unique_ptr<FrameObjectDetector> detector)
     : impl_(std::make_unique<Impl>(std::move(rig), std::move(vocabulary), std::move(settings),
                                    std::move(detector))) {}
 

@@ -31,7 +31,7 @@ class SlamSystem final : public RgbdTracker {
  public:
   // `detector` may be null only when settings.rejection's strategy is none.
   SlamSystem(std::shared_ptr<const CameraRig> rig, std::shared_ptr<const Vocabulary> vocabulary,
-             SlamSettings settings, std::unique_ptr<ObjectDetector> detector = nullptr);
+             SlamSettings settings, std::unique_ptr<FrameObjectDetector> detector = nullptr);
   ~SlamSystem() override;
 
   [[nodiscard]] std::string name() const override { return "slam"; }
