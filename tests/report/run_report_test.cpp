@@ -1,5 +1,5 @@
 // The run report: the line-features section appears exactly when the run's stats.json has
-// per-frame line counts.
+// per-frame line counts; the metrics table counts each metric's pairs.
 #include <gtest/gtest.h>
 
 #include "stillslam/report/run_report.hpp"
@@ -32,6 +32,22 @@ TEST(RunReport, HasNoLineSectionWithoutLineCounts) {
   frames.push_back({{"index", 0}, {"timings_ms", {{"tracking", 5.0}}}});
   const std::string html = render_run_report(input_with_frames(frames));
   EXPECT_EQ(html.find("Line features"), std::string::npos);
+}
+
+TEST(RunReport, MetricsTableCountsTheRpePairsOfTheRpe) {
+  RunReportInput input = input_with_frames(nlohmann::json::array());
+  const nlohmann::json statistics = {{"rmse", 0.1}, {"mean", 0.1}, {"median", 0.1},
+                                     {"std", 0.0},  {"min", 0.1},  {"max", 0.1}};
+  nlohmann::json ate = statistics;
+  ate["pairs"] = 450;
+  input.metrics = nlohmann::json{
+      {"ate", ate},
+      {"rpe",
+       {{"delta", 1.0}, {"pairs", 419}, {"translation", statistics}, {"rotation", statistics}}}};
+  const std::string html = render_run_report(input);
+  EXPECT_NE(html.find("<td>ATE</td><td>450</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>RPE translation</td><td>419</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>RPE rotation</td><td>419</td>"), std::string::npos);
 }
 
 }  // namespace

@@ -133,12 +133,13 @@ std::string line_count_plot(const nlohmann::json& stats) {
   return "<h2>Line features</h2>\n" + plot.render();
 }
 
-std::string statistics_row(const std::string& name, const nlohmann::json& s, double scale,
-                           const std::string& unit) {
+// `pairs`: the RPE's statistics do not carry their count, the RPE does (both parts share it).
+std::string statistics_row(const std::string& name, const nlohmann::json& s, int pairs,
+                           double scale, const std::string& unit) {
   return fmt::format(
       "<tr><td>{}</td><td>{}</td><td>{:.4f}</td><td>{:.4f}</td><td>{:.4f}</td><td>{:.4f}</td>"
       "<td>{:.4f}</td><td>{:.4f}</td><td>{}</td></tr>\n",
-      name, s.value("pairs", 0), scale * s.value("rmse", 0.0), scale * s.value("mean", 0.0),
+      name, pairs, scale * s.value("rmse", 0.0), scale * s.value("mean", 0.0),
       scale * s.value("median", 0.0), scale * s.value("std", 0.0), scale * s.value("min", 0.0),
       scale * s.value("max", 0.0), unit);
 }
@@ -147,12 +148,13 @@ std::string metrics_table(const nlohmann::json& metrics) {
   std::string html =
       "<table><tr><th>metric</th><th>pairs</th><th>rmse</th><th>mean</th><th>median</th>"
       "<th>std</th><th>min</th><th>max</th><th>unit</th></tr>\n";
-  html += statistics_row("ATE", metrics["ate"], 1.0, "m");
+  html += statistics_row("ATE", metrics["ate"], metrics["ate"].value("pairs", 0), 1.0, "m");
   const auto& rpe = metrics["rpe"];
   const std::string per =
       fmt::format("per {} {}", rpe.value("delta", 1.0), rpe.value("unit", std::string("s")));
-  html += statistics_row("RPE translation", rpe["translation"], 1.0, "m " + per);
-  html += statistics_row("RPE rotation", rpe["rotation"], 1.0, "deg " + per);
+  const int rpe_pairs = rpe.value("pairs", 0);
+  html += statistics_row("RPE translation", rpe["translation"], rpe_pairs, 1.0, "m " + per);
+  html += statistics_row("RPE rotation", rpe["rotation"], rpe_pairs, 1.0, "deg " + per);
   return html + "</table>\n";
 }
 
