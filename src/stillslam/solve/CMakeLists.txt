@@ -1,2 +1,3 @@
-target_sources(stillslam PRIVATE triangulation.cpp fundamental_ransac.cpp pnp_ransac.cpp
+target_sources(stillslam PRIVATE triangulation.cpp fundamental_ransac.cpp homography_ransac.cpp
+                                 two_view_reconstruction.cpp pnp_ransac.cpp
                                  rigid_ransac.cpp line_triangulation.cpp)

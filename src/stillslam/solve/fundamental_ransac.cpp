@@ -6,45 +6,61 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
+#include "stillslam/solve/fundamental_score.hpp"
+#include "stillslam/solve/linear_two_view.hpp"
+
 namespace stillslam::solve {
 namespace {
 
 constexpr std::size_t kMinimalSample = 8;
 constexpr int kRefitRounds = 3;
 
-// Hartley's normalisation: translate the centroid to the origin and scale so that the mean
-// distance from it is sqrt(2). Returns T with x_normalised = T x.
-Eigen::Matrix3d hartley_normalisation(std::span<const Eigen::Vector2d> pixels) {
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  for (const auto& p : pixels) {
-    centroid += p;
+// Local optimisation (Chum, Matas, Kittler 2003, LO-RANSAC): refit the least-squares F on the
+// model's inliers and re-gate, a few rounds. The least-squares F averages the inliers' noise where
+// a minimal sample fits eight noisy points exactly, so it usually gathers more inliers. The
+// truncated score can still prefer the minimal sample (it rewards a few points fitted very
+// closely), so a refit is kept whenever it loses no inliers.
+void locally_optimise(Eigen::Matrix3d& F, FundamentalScore& score,
+                      std::span<const Eigen::Vector2d> pixels1,
+                      std::span<const Eigen::Vector2d> pixels2,
+                      const FundamentalSettings& settings) {
+  std::vector<bool> inliers(pixels1.size(), false);
+  std::vector<Eigen::Vector2d> inlier1;
+  std::vector<Eigen::Vector2d> inlier2;
+  for (int round = 0; round < kRefitRounds; ++round) {
+    score_fundamental(F, pixels1, pixels2, settings, &inliers);
+    inlier1.clear();
+    inlier2.clear();
+    for (std::size_t i = 0; i < pixels1.size(); ++i) {
+      if (inliers[i]) {
+        inlier1.push_back(pixels1[i]);
+        inlier2.push_back(pixels2[i]);
+      }
+    }
+    const auto refined = fundamental_eight_point(inlier1, inlier2, settings.degeneracy_ratio);
+    if (!refined) {
+      return;
+    }
+    const FundamentalScore refined_score =
+        score_fundamental(*refined, pixels1, pixels2, settings, nullptr);
+    if (refined_score.inlier_count < score.inlier_count) {
+      return;
+    }
+    F = *refined;
+    score = refined_score;
   }
-  centroid /= static_cast<double>(pixels.size());
-  double mean_distance = 0.0;
-  for (const auto& p : pixels) {
-    mean_distance += (p - centroid).norm();
-  }
-  mean_distance /= static_cast<double>(pixels.size());
-  const double scale = mean_distance > 0.0 ? std::sqrt(2.0) / mean_distance : 1.0;
-  Eigen::Matrix3d T = Eigen::Matrix3d::Identity();
-  T(0, 0) = scale;
-  T(1, 1) = scale;
-  T(0, 2) = -scale * centroid.x();
-  T(1, 2) = -scale * centroid.y();
-  return T;
 }
 
-struct Score {
-  double value = 0.0;
-  int inlier_count = 0;
-};
+}  // namespace
 
 // ORB-SLAM's CheckFundamental: chi-square of each transfer direction, truncated at the gate.
-Score score_fundamental(const Eigen::Matrix3d& F, std::span<const Eigen::Vector2d> pixels1,
-                        std::span<const Eigen::Vector2d> pixels2,
-                        const FundamentalSettings& settings, std::vector<bool>* inliers) {
+FundamentalScore score_fundamental(const Eigen::Matrix3d& F,
+                                   std::span<const Eigen::Vector2d> pixels1,
+                                   std::span<const Eigen::Vector2d> pixels2,
+                                   const FundamentalSettings& settings,
+                                   std::vector<bool>* inliers) {
   const double inverse_sigma2 = 1.0 / (settings.sigma_px * settings.sigma_px);
-  Score score;
+  FundamentalScore score;
   for (std::size_t i = 0; i < pixels1.size(); ++i) {
     bool inlier = true;
     const double chi2_in_second =
@@ -69,42 +85,6 @@ Score score_fundamental(const Eigen::Matrix3d& F, std::span<const Eigen::Vector2
   return score;
 }
 
-// Local optimisation (Chum, Matas, Kittler 2003, LO-RANSAC): refit the least-squares F on the
-// model's inliers and re-gate, a few rounds. The least-squares F averages the inliers' noise where
-// a minimal sample fits eight noisy points exactly, so it usually gathers more inliers. The
-// truncated score can still prefer the minimal sample (it rewards a few points fitted very
-// closely), so a refit is kept whenever it loses no inliers.
-void locally_optimise(Eigen::Matrix3d& F, Score& score, std::span<const Eigen::Vector2d> pixels1,
-                      std::span<const Eigen::Vector2d> pixels2,
-                      const FundamentalSettings& settings) {
-  std::vector<bool> inliers(pixels1.size(), false);
-  std::vector<Eigen::Vector2d> inlier1;
-  std::vector<Eigen::Vector2d> inlier2;
-  for (int round = 0; round < kRefitRounds; ++round) {
-    score_fundamental(F, pixels1, pixels2, settings, &inliers);
-    inlier1.clear();
-    inlier2.clear();
-    for (std::size_t i = 0; i < pixels1.size(); ++i) {
-      if (inliers[i]) {
-        inlier1.push_back(pixels1[i]);
-        inlier2.push_back(pixels2[i]);
-      }
-    }
-    const auto refined = fundamental_eight_point(inlier1, inlier2, settings.degeneracy_ratio);
-    if (!refined) {
-      return;
-    }
-    const Score refined_score = score_fundamental(*refined, pixels1, pixels2, settings, nullptr);
-    if (refined_score.inlier_count < score.inlier_count) {
-      return;
-    }
-    F = *refined;
-    score = refined_score;
-  }
-}
-
-}  // namespace
-
 double epipolar_distance(const Eigen::Matrix3d& F, const Eigen::Vector2d& p1,
                          const Eigen::Vector2d& p2) {
   const Eigen::Vector3d line = F * p1.homogeneous();  // (X, Y, Z)
@@ -127,8 +107,7 @@ std::optional<Eigen::Matrix3d> fundamental_eight_point(std::span<const Eigen::Ve
   // Each pair gives one row of A f = 0 from x2^T F x1 = 0 (f = F row-major). With exactly eight
   // pairs a zero ninth row keeps nine singular values, so the degeneracy test reads s_8 uniformly.
   const auto rows = static_cast<Eigen::Index>(std::max<std::size_t>(pixels1.size(), 9));
-  Eigen::Matrix<double, Eigen::Dynamic, 9> A =
-      Eigen::Matrix<double, Eigen::Dynamic, 9>::Zero(rows, 9);
+  NineColumnSystem A = NineColumnSystem::Zero(rows, 9);
   for (std::size_t i = 0; i < pixels1.size(); ++i) {
     const Eigen::Vector3d x1 = T1 * pixels1[i].homogeneous();
     const Eigen::Vector3d x2 = T2 * pixels2[i].homogeneous();
@@ -136,18 +115,14 @@ std::optional<Eigen::Matrix3d> fundamental_eight_point(std::span<const Eigen::Ve
     A.row(r) << x2.x() * x1.x(), x2.x() * x1.y(), x2.x(), x2.y() * x1.x(), x2.y() * x1.y(), x2.y(),
         x1.x(), x1.y(), 1.0;
   }
-  const Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 9>> svd(A, Eigen::ComputeFullV);
-  const Eigen::Matrix<double, 9, 1> singular = svd.singularValues();
-  if (!(singular(7) > degeneracy_ratio * singular(0))) {
+  const std::optional<Eigen::Matrix3d> F_full = least_squares_null_matrix(A, degeneracy_ratio);
+  if (!F_full) {
     return std::nullopt;  // a second null direction: F is not determined
   }
-  const Eigen::Matrix<double, 9, 1> f = svd.matrixV().col(8);
-  const Eigen::Matrix3d F_full =
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(f.data());
 
   // Rank 2 (every epipolar line through one epipole): drop the smallest singular value, the
   // closest rank-2 matrix in Frobenius norm.
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd_f(F_full, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd_f(*F_full, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Vector3d sigma = svd_f.singularValues();
   sigma(2) = 0.0;
   const Eigen::Matrix3d F_normalised =
@@ -177,7 +152,7 @@ FundamentalResult estimate_fundamental_ransac(std::span<const Eigen::Vector2d> p
   std::vector<Eigen::Vector2d> sample2(kMinimalSample);
 
   std::optional<Eigen::Matrix3d> best_F;
-  Score best;
+  FundamentalScore best;
   int needed = settings.ransac.max_iterations;
   int iteration = 0;
   while (iteration < needed) {
@@ -191,7 +166,7 @@ FundamentalResult estimate_fundamental_ransac(std::span<const Eigen::Vector2d> p
     if (!F) {
       continue;
     }
-    const Score score = score_fundamental(*F, pixels1, pixels2, settings, nullptr);
+    const FundamentalScore score = score_fundamental(*F, pixels1, pixels2, settings, nullptr);
     if (!best_F || score.value > best.value) {
       best_F = *F;
       best = score;
