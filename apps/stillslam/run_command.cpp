@@ -87,6 +87,8 @@ void execute(const RunArguments& args) {
   description.settings_file = std::filesystem::absolute(settings_file);
   description.tracker = tracker->name();
   description.sensor = std::string(to_string(sensor));
+  // A monocular trajectory has an arbitrary scale: compare it after a Sim(3) alignment.
+  description.alignment = sensor == SensorKind::monocular ? Alignment::sim3 : Alignment::se3;
   description.deterministic = args.deterministic;
   description.playback_rate = options.playback_rate;
   for (const auto& [key, value] : describe(settings)) {
@@ -128,7 +130,7 @@ void add_run_command(CLI::App& app) {
                   "slam (default) or rgbd-odometry (the dense odometry baseline)");
   run->add_option("--mode", args->mode,
                   "sensor: auto (default: stereo for a EuRoC folder, rgbd otherwise), rgbd, "
-                  "stereo, or mono (not implemented yet)")
+                  "stereo, or mono (colour or cam0 images only; ATE aligned in Sim(3))")
       ->check(CLI::IsMember({"auto", "rgbd", "stereo", "mono"}));
   run->add_option("--set", args->overrides,
                   "override a settings key, e.g. --set ORBextractor.nFeatures=1500");

@@ -81,7 +81,7 @@ TEST(EvalCommand, WritesTheTumFiguresAsJsonAndPerFrameErrors) {
             "0.029458");
   // The schema has exactly these keys.
   EXPECT_EQ(json.size(), 2U);
-  EXPECT_EQ(json.at("ate").size(), 7U);
+  EXPECT_EQ(json.at("ate").size(), 9U);  // figures, pairs, alignment, scale
   EXPECT_EQ(rpe.size(), 5U);
   EXPECT_EQ(rpe.at("translation").size(), 6U);
 

@@ -22,6 +22,8 @@ TEST(EvaluationJson, HasExactlyTheDocumentedSchema) {
   const nlohmann::json json = to_json(ate, rpe);
   const nlohmann::json expected = {{"ate",
                                     {{"pairs", 431},
+                                     {"alignment", "se3"},
+                                     {"scale", 1.0},
                                      {"rmse", 0.125},
                                      {"mean", 0.25},
                                      {"median", 0.375},

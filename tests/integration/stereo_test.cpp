@@ -112,9 +112,6 @@ TEST_F(StereoSequences, EveryCalibrationSourceGivesTheSameTrajectory) {
 }
 
 TEST_F(StereoSequences, ModesTheFolderCannotGiveAreClearErrors) {
-  const auto mono = run(path("small"), "mono", "--mode mono");
-  EXPECT_NE(mono.exit_code, 0);
-  EXPECT_NE(mono.output.find("not implemented yet"), std::string::npos) << mono.output;
   const auto rgbd = run(path("small"), "rgbd", "--mode rgbd");
   EXPECT_NE(rgbd.exit_code, 0);
   EXPECT_NE(rgbd.output.find("no depth images"), std::string::npos) << rgbd.output;

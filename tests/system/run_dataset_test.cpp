@@ -45,7 +45,9 @@ TEST(RunDataset, AModeTheFolderCannotGiveIsAnErrorNamingIt) {
               AllOf(HasSubstr("tum"), HasSubstr("stereo mode reads EuRoC folders")));
   EXPECT_THAT(message(dir / "euroc", SensorKind::rgbd),
               AllOf(HasSubstr("euroc"), HasSubstr("no depth images")));
-  EXPECT_THAT(message(dir / "tum", SensorKind::monocular), HasSubstr("not implemented yet"));
+  // Monocular reads either layout (the colour or cam0 images).
+  EXPECT_EQ(message(dir / "tum", SensorKind::monocular), "no error");
+  EXPECT_EQ(message(dir / "euroc", SensorKind::monocular), "no error");
   EXPECT_EQ(message(dir / "tum", SensorKind::rgbd), "no error");
   EXPECT_EQ(message(dir / "euroc", SensorKind::stereo), "no error");
 }

@@ -15,6 +15,9 @@ nlohmann::json figures(const ErrorStatistics& statistics) {
 nlohmann::json to_json(const AteResult& ate, const RpeResult& rpe) {
   nlohmann::json ate_json = figures(ate.statistics);
   ate_json["pairs"] = ate.statistics.pairs;
+  // How the estimate was aligned, and the scale a Sim(3) alignment found (1 otherwise).
+  ate_json["alignment"] = std::string(alignment_name(ate.options.alignment));
+  ate_json["scale"] = ate.alignment.scale();
   return {{"ate", ate_json},
           {"rpe",
            {{"delta", rpe.options.delta},

@@ -29,4 +29,13 @@ LoadedFrame EurocStereoSequence::load(std::size_t index, BadFramePolicy policy) 
   return frame;
 }
 
+LoadedFrame ColourOnlySequence::load(std::size_t index, BadFramePolicy policy) const {
+  LoadedFrame loaded = inner_->load(index, policy);
+  if (auto* frame = std::get_if<RgbdFrame>(&loaded)) {
+    frame->depth = cv::Mat();
+    frame->right = cv::Mat();
+  }
+  return loaded;
+}
+
 }  // namespace stillslam

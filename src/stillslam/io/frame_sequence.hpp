@@ -3,6 +3,7 @@
 // demand into an RgbdFrame. TUM-layout RGB-D folders and EuRoC stereo folders both are one.
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <utility>
 
@@ -64,6 +65,24 @@ class EurocStereoSequence final : public FrameSequence {
  private:
   const EurocDataset& dataset_;
   StereoRectification rectification_;
+};
+
+// A monocular view of another sequence: its colour (left) images only. Depth and right images
+// are dropped as each frame is loaded, so nothing downstream can use them (a monocular run on
+// an RGB-D or stereo folder).
+class ColourOnlySequence final : public FrameSequence {
+ public:
+  explicit ColourOnlySequence(std::unique_ptr<FrameSequence> inner) : inner_(std::move(inner)) {}
+
+  [[nodiscard]] const std::filesystem::path& root() const override { return inner_->root(); }
+  [[nodiscard]] std::size_t size() const override { return inner_->size(); }
+  [[nodiscard]] double timestamp(std::size_t index) const override {
+    return inner_->timestamp(index);
+  }
+  [[nodiscard]] LoadedFrame load(std::size_t index, BadFramePolicy policy) const override;
+
+ private:
+  std::unique_ptr<FrameSequence> inner_;
 };
 
 }  // namespace stillslam

@@ -1,5 +1,6 @@
 #include "stillslam/mapping/landmark_triangulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "stillslam/geometry/so3.hpp"
@@ -90,6 +91,23 @@ std::optional<Eigen::Vector3d> candidate_point(const KeypointView& first,
   return std::nullopt;  // no parallax from either source
 }
 
+// The median depth of a keyframe's landmarks in its camera, 0 without any (ORB-SLAM's
+// ComputeSceneMedianDepth): the scale a monocular baseline is measured against.
+double scene_median_depth(const KeyFrame& keyframe) {
+  std::vector<double> depths;
+  for (const MapPoint* point : keyframe.landmarks()) {
+    if (point != nullptr && !point->is_bad()) {
+      depths.push_back((keyframe.pose() * point->position()).z());
+    }
+  }
+  if (depths.empty()) {
+    return 0.0;
+  }
+  const auto middle = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2);
+  std::nth_element(depths.begin(), middle, depths.end());
+  return *middle;
+}
+
 }  // namespace
 
 Eigen::Matrix3d fundamental_between(const KeyFrame& kf1, const KeyFrame& kf2) {
@@ -110,8 +128,12 @@ std::vector<MapPoint*> triangulate_new_landmarks(Map& map, KeyFrame& keyframe,
   const double ratio_factor = 1.5 * keyframe.features().pyramid.scale_factor();
   for (KeyFrame* neighbour : neighbours) {
     const double baseline = (neighbour->camera_centre() - keyframe.camera_centre()).norm();
-    if (keyframe.rig().has_depth() && baseline < neighbour->rig().baseline()) {
-      continue;  // the depth sensor already resolves what this baseline could
+    if (keyframe.rig().has_depth()) {
+      if (baseline < neighbour->rig().baseline()) {
+        continue;  // the depth sensor already resolves what this baseline could
+      }
+    } else if (baseline < settings.min_baseline_to_depth * scene_median_depth(*neighbour)) {
+      continue;  // monocular: too little baseline for the scene's depth to give parallax
     }
     const auto pairs = matcher.match_for_triangulation(keyframe, *neighbour,
                                                        fundamental_between(keyframe, *neighbour));

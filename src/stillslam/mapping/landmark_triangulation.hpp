@@ -1,8 +1,10 @@
 #pragma once
 // New landmarks from matches between the new keyframe and its covisible neighbours (ORB-SLAM2's
-// CreateNewMapPoints, RGB-D/stereo flavour): two-view triangulation where the rays' parallax is
-// better than what the depth sensor gives, otherwise the keypoint's own depth; every candidate
-// must reproject within chi-square bounds in both keyframes and have a consistent scale.
+// CreateNewMapPoints): two-view triangulation where the rays' parallax is better than what the
+// depth sensor gives, otherwise the keypoint's own depth (RGB-D, stereo); monocular keypoints are
+// triangulated only with neighbours whose baseline is at least 1 % of their median scene depth
+// and rays more than ~1.15 degrees apart. Every candidate must reproject within chi-square
+// bounds in both keyframes and have a consistent scale.
 #include <vector>
 
 #include "stillslam/map/map.hpp"

@@ -15,6 +15,9 @@ struct MappingSettings {
   int min_observations = 3;           // RGB-D/stereo: 3 (monocular: 2)
   int triangulation_neighbours = 10;  // best covisibles to triangulate against (mono: 20)
   solve::TriangulationSettings triangulation;
+  // Monocular: a neighbour whose baseline is below this fraction of its median scene depth is
+  // too close to triangulate against (ORB-SLAM2's CreateNewMapPoints: 0.01).
+  double min_baseline_to_depth = 0.01;
   int fusion_neighbours = 10;        // first-order neighbours for fusion
   int fusion_second_neighbours = 5;  // their best covisibles added
   float fusion_radius = 3.0F;
@@ -29,5 +32,13 @@ struct MappingSettings {
   bool final_global_ba = true;
   BundleAdjustmentOptions final_ba{.first_pass_iterations = 20, .second_pass = false};
 };
+
+// ORB-SLAM2's monocular values where they differ from RGB-D/stereo: landmarks need only two
+// keyframes (no depth confirms them), and more neighbours are triangulated against.
+inline MappingSettings with_monocular_defaults(MappingSettings settings) {
+  settings.min_observations = 2;
+  settings.triangulation_neighbours = 20;
+  return settings;
+}
 
 }  // namespace stillslam

@@ -104,6 +104,9 @@ std::vector<SettingKey> stereo_setting_keys();
 // The Enhance.* keys (enhance_setting_keys.cpp).
 std::vector<SettingKey> enhance_setting_keys();
 
+// The Initializer.* keys (monocular_setting_keys.cpp).
+std::vector<SettingKey> monocular_setting_keys();
+
 // The Lines.* keys (line_setting_keys.cpp).
 std::vector<SettingKey> line_setting_keys();
 

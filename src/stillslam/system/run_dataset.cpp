@@ -42,11 +42,6 @@ SensorKind sensor_of_folder(const std::filesystem::path& dataset) {
 
 void require_folder_gives(const std::filesystem::path& folder, SensorKind sensor) {
   const SensorKind layout = sensor_of_folder(folder);
-  if (sensor == SensorKind::monocular) {
-    throw Error(folder,
-                "monocular mode (--mode mono) is not implemented yet; run it with "
-                "--mode rgbd or --mode stereo");
-  }
   if (sensor == SensorKind::stereo && layout != SensorKind::stereo) {
     throw Error(folder,
                 "stereo mode reads EuRoC folders (mav0/cam0 and mav0/cam1); this "
@@ -62,7 +57,8 @@ std::unique_ptr<RunDataset> open_run_dataset(const std::filesystem::path& folder
   require_folder_gives(folder, sensor);
   auto opened = std::make_unique<RunDataset>();
   opened->sensor = sensor;
-  if (sensor == SensorKind::stereo) {
+  // Monocular reads the folder as its layout says and keeps the colour (left) images only.
+  if (sensor_of_folder(folder) == SensorKind::stereo && sensor != SensorKind::rgbd) {
     opened->euroc.emplace(EurocDataset::open(folder));
     const EurocDataset& euroc = *opened->euroc;
     if (euroc.unpaired_left() + euroc.unpaired_right() > 0) {
@@ -74,14 +70,17 @@ std::unique_ptr<RunDataset> open_run_dataset(const std::filesystem::path& folder
     opened->rectification.emplace(setup_stereo(settings, euroc));
     opened->frames = std::make_unique<EurocStereoSequence>(euroc, *opened->rectification);
     opened->ground_truth = euroc.ground_truth();
-    return opened;
+  } else {
+    opened->tum.emplace(RgbdDataset::open_tum(folder, settings.run.association_max_difference));
+    const RgbdImageExpectations expect{
+        settings.camera.camera.width(), settings.camera.camera.height(),
+        settings.depth.depth_map_factor, settings.camera.colour_order_rgb};
+    opened->frames = std::make_unique<TumFrameSequence>(*opened->tum, expect);
+    opened->ground_truth = opened->tum->ground_truth();
   }
-  opened->tum.emplace(RgbdDataset::open_tum(folder, settings.run.association_max_difference));
-  const RgbdImageExpectations expect{
-      settings.camera.camera.width(), settings.camera.camera.height(),
-      settings.depth.depth_map_factor, settings.camera.colour_order_rgb};
-  opened->frames = std::make_unique<TumFrameSequence>(*opened->tum, expect);
-  opened->ground_truth = opened->tum->ground_truth();
+  if (sensor == SensorKind::monocular) {
+    opened->frames = std::make_unique<ColourOnlySequence>(std::move(opened->frames));
+  }
   return opened;
 }
 

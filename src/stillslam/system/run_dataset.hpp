@@ -37,11 +37,12 @@ struct RunDataset {
 };
 
 // Throws Error naming `folder` when it cannot give `sensor`: stereo from a folder without
-// mav0/cam0, RGB-D from a EuRoC folder, monocular (not implemented yet).
+// mav0/cam0, RGB-D from a EuRoC folder. Monocular reads either (the colour or cam0 images).
 void require_folder_gives(const std::filesystem::path& folder, SensorKind sensor);
 
-// Opens `folder` for `sensor` (see require_folder_gives); for stereo also sets the settings' camera
-// and bf to the rectified pair's. Throws the readers' errors.
+// Opens `folder` for `sensor` (see require_folder_gives); for a EuRoC folder (stereo, or mono on
+// rectified cam0) also sets the settings' camera and bf to the rectified pair's. A monocular
+// run's frames carry no depth and no right image. Throws the readers' errors.
 std::unique_ptr<RunDataset> open_run_dataset(const std::filesystem::path& folder, SensorKind sensor,
                                              Settings& settings);
 

@@ -14,11 +14,15 @@ namespace {
 
 // RPE per second, the TUM benchmark's usual figure; a run shorter than that (a few frames)
 // falls back to RPE per frame rather than failing.
-RpeResult relative_pose_error(const Trajectory& ground_truth, const Trajectory& estimate) {
+// `scale` brings the estimate's motions to metres (the Sim(3) alignment's, 1 otherwise).
+RpeResult relative_pose_error(const Trajectory& ground_truth, const Trajectory& estimate,
+                              double scale) {
+  RpeOptions per_second;
+  per_second.scale = scale;
   try {
-    return compute_rpe(ground_truth, estimate);
+    return compute_rpe(ground_truth, estimate, per_second);
   } catch (const Error&) {
-    RpeOptions per_frame;
+    RpeOptions per_frame = per_second;
     per_frame.unit = DeltaUnit::frames;
     return compute_rpe(ground_truth, estimate, per_frame);
   }
@@ -85,8 +89,11 @@ std::optional<nlohmann::json> write_run_outputs(const std::filesystem::path& out
     return std::nullopt;
   }
   write_tum_trajectory(out_dir / RunFiles::ground_truth, *ground_truth);
-  const AteResult ate = compute_ate(*ground_truth, output.trajectory);
-  const RpeResult rpe = relative_pose_error(*ground_truth, output.trajectory);
+  AteOptions ate_options;
+  ate_options.alignment = description.alignment;
+  const AteResult ate = compute_ate(*ground_truth, output.trajectory, ate_options);
+  const RpeResult rpe =
+      relative_pose_error(*ground_truth, output.trajectory, ate.alignment.scale());
   nlohmann::json metrics = to_json(ate, rpe);
   write_file_atomically(out_dir / RunFiles::metrics, metrics.dump(2));
   return metrics;
@@ -105,9 +112,13 @@ std::string summary_line(const RunOutput& output, const std::optional<nlohmann::
   if (metrics) {
     const auto& ate = (*metrics)["ate"];
     const auto& rpe = (*metrics)["rpe"];
+    const std::string aligned =
+        ate.value("alignment", "se3") == "sim3"
+            ? fmt::format(" (Sim(3), scale {:.4f})", ate.value("scale", 1.0))
+            : "";
     line +=
-        fmt::format("ATE RMSE {:.4f} m over {} poses | RPE {:.4f} m, {:.3f} deg per {} {} | ",
-                    ate["rmse"].get<double>(), ate["pairs"].get<std::size_t>(),
+        fmt::format("ATE RMSE {:.4f} m over {} poses{} | RPE {:.4f} m, {:.3f} deg per {} {} | ",
+                    ate["rmse"].get<double>(), ate["pairs"].get<std::size_t>(), aligned,
                     rpe["translation"]["rmse"].get<double>(), rpe["rotation"]["rmse"].get<double>(),
                     rpe["delta"].get<double>(), rpe["unit"].get<std::string>());
   }

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stillslam/eval/alignment.hpp"
 #include "stillslam/system/sequence_runner.hpp"
 
 namespace stillslam {
@@ -16,7 +17,8 @@ struct RunDescription {
   std::filesystem::path dataset;
   std::filesystem::path settings_file;
   std::string tracker;
-  std::string sensor = "rgbd";  // rgbd or stereo
+  std::string sensor = "rgbd";           // rgbd, stereo or mono
+  Alignment alignment = Alignment::se3;  // of the ATE (sim3 for mono: the scale is unknown)
   bool deterministic = false;
   std::optional<double> playback_rate;
   nlohmann::json settings;  // every settings key with its value

@@ -71,7 +71,9 @@ class SlamSystem::Impl {
       threaded_mapping_ = threaded.get();
       sink_ = std::move(threaded);
     }
-    tracker_ = std::make_unique<Tracker>(map_, database_, *vocabulary_, *sink_, settings_.tracking);
+    tracker_ = std::make_unique<Tracker>(
+        map_, database_, *vocabulary_, *sink_, settings_.tracking,
+        make_map_initializer(rig->sensor, map_, *vocabulary_, settings_.tracking));
   }
 
   TrackingResult track(const RgbdFrame& input) {

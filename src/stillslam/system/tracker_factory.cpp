@@ -52,11 +52,6 @@ DynamicRejectionSettings rejection_settings(const Settings& settings) {
 std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool deterministic,
                                           const std::filesystem::path& vocabulary_file,
                                           SensorKind sensor) {
-  if (sensor == SensorKind::monocular) {
-    throw Error(
-        "monocular mode is not implemented yet (issue 11, monocular part): run rgbd or "
-        "stereo");
-  }
   switch (settings.run.tracker) {
     case TrackerKind::rgbd_odometry:
       if (sensor != SensorKind::rgbd) {
@@ -78,6 +73,11 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       slam.tracking.max_frame_gap_s = settings.run.max_frame_gap_s;
       slam.tracking.stereo = settings.stereo.matcher;
       slam.tracking.lines = settings.lines;
+      slam.tracking.monocular_initializer = settings.monocular_initializer;
+      if (sensor == SensorKind::monocular) {
+        slam.tracking = with_monocular_defaults(std::move(slam.tracking));
+        slam.mapping = with_monocular_defaults(std::move(slam.mapping));
+      }
       auto vocabulary = std::make_shared<const Vocabulary>(Vocabulary::load(vocabulary_file));
       auto detector = make_detector_for(slam.rejection);
       return std::make_unique<SlamSystem>(make_camera_rig(settings, sensor), std::move(vocabulary),

@@ -22,8 +22,8 @@ std::shared_ptr<const CameraRig> make_camera_rig(const Settings& settings, Senso
 // The dynamic-feature rejection stage's settings (Semantics.*, Dynamics.*).
 DynamicRejectionSettings rejection_settings(const Settings& settings);
 
-// Throws Error for the dense odometry on a sensor other than RGB-D and for a monocular sensor
-// (not implemented yet).
+// Throws Error for the dense odometry on a sensor other than RGB-D. A monocular SLAM tracker
+// takes ORB-SLAM2's monocular tracking and mapping values (with_monocular_defaults).
 std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool deterministic,
                                           const std::filesystem::path& vocabulary_file,
                                           SensorKind sensor = SensorKind::rgbd);

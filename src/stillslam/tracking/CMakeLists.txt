@@ -6,4 +6,7 @@ target_sources(stillslam PRIVATE
   keyframe_policy.cpp
   keyframe_inserter.cpp
   relocalizer.cpp
+  frame_bow.cpp
+  map_initializer.cpp
+  two_view_initializer.cpp
   tracker.cpp)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "stillslam/tracking/frame_bow.hpp"
 #include "stillslam/tracking/keyframe_inserter.hpp"
 #include "stillslam/tracking/pose_refinement.hpp"
 
@@ -11,11 +12,6 @@ namespace {
 OrbMatcherSettings with_ratio(OrbMatcherSettings settings, float ratio) {
   settings.nn_ratio = ratio;
   return settings;
-}
-
-int count_depth_keypoints(const Frame& frame) {
-  const auto& depth = frame.observations().depth;
-  return static_cast<int>(std::count_if(depth.begin(), depth.end(), [](float d) { return d > 0; }));
 }
 
 // Matches to temporary landmarks (no keyframe observation) served one pose only.
@@ -45,7 +41,8 @@ void settle_pose_checks(std::vector<Landmark*>& landmarks, std::vector<bool>& ou
 }  // namespace
 
 Tracker::Tracker(Map& map, KeyframeDatabase& database, const Vocabulary& vocabulary,
-                 KeyframeSink& mapper, TrackingSettings settings)
+                 KeyframeSink& mapper, TrackingSettings settings,
+                 std::unique_ptr<MapInitializer> initializer)
     : map_(map),
       database_(database),
       vocabulary_(vocabulary),
@@ -55,35 +52,20 @@ Tracker::Tracker(Map& map, KeyframeDatabase& database, const Vocabulary& vocabul
       bow_matcher_(with_ratio(settings_.matcher, 0.7F)),
       line_matcher_(settings_.lines.matcher),
       local_map_(settings_),
-      relocalizer_(settings_) {}
-
-void Tracker::compute_bow(Frame& frame) const {
-  auto& observations = frame.observations();
-  if (!observations.bow.empty() || frame.size() == 0) {
-    return;
-  }
-  BowTransform transform =
-      vocabulary_.transform(observations.features.descriptors, Vocabulary::kDefaultLevelsUp);
-  observations.bow = std::move(transform.bow);
-  observations.feature_vector = std::move(transform.features);
-}
+      relocalizer_(settings_),
+      initializer_(std::move(initializer)) {}
 
 bool Tracker::initialise(Frame& frame, TrackingOutcome& outcome) {
-  if (count_depth_keypoints(frame) < settings_.min_initial_points) {
+  const std::vector<KeyFrame*> keyframes = initializer_->initialise(frame);
+  if (keyframes.empty()) {
     return false;
   }
-  frame.set_pose(SE3());
-  compute_bow(frame);
-  KeyframeInsertion insertion;
-  {
-    const auto lock = map_.write_lock();
-    insertion = insert_initial_keyframe(map_, frame);
-    insertion.new_lines = add_lines_from_depth(map_, *insertion.keyframe, frame);
+  for (KeyFrame* keyframe : keyframes) {
+    mapper_.insert(keyframe);
   }
-  mapper_.insert(insertion.keyframe);
-  outcome.new_keyframe = insertion.keyframe;
-  reference_keyframe_ = insertion.keyframe;
-  last_keyframe_ = insertion.keyframe;
+  outcome.new_keyframe = keyframes.back();
+  reference_keyframe_ = keyframes.back();
+  last_keyframe_ = keyframes.back();
   last_keyframe_frame_ = frame.id();
   return true;
 }
@@ -198,7 +180,7 @@ bool Tracker::track_reference_keyframe(Frame& frame) {
   if (reference_keyframe_ == nullptr || reference_keyframe_->is_bad()) {
     return false;
   }
-  compute_bow(frame);
+  compute_bow(vocabulary_, frame);
   frame.clear_landmarks();
   if (bow_matcher_.match_by_bow(*reference_keyframe_, frame) < 15) {
     return false;
@@ -209,7 +191,7 @@ bool Tracker::track_reference_keyframe(Frame& frame) {
 }
 
 bool Tracker::relocalise(Frame& frame, TrackingOutcome& outcome) {
-  compute_bow(frame);
+  compute_bow(vocabulary_, frame);
   const RelocalisationResult result = relocalizer_.relocalise(frame, database_);
   if (!result.success) {
     return false;
@@ -242,7 +224,7 @@ void Tracker::maybe_insert_keyframe(Frame& frame, TrackingOutcome& outcome) {
   if (decision == KeyframeDecision::insert_after_interrupting_mapping) {
     mapper_.interrupt_bundle_adjustment();
   }
-  compute_bow(frame);
+  compute_bow(vocabulary_, frame);
   KeyframeInsertion insertion;
   {
     const auto lock = map_.write_lock();

@@ -15,6 +15,7 @@
 #include "stillslam/matching/line_landmark_matcher.hpp"
 #include "stillslam/tracking/keyframe_policy.hpp"
 #include "stillslam/tracking/local_map_tracker.hpp"
+#include "stillslam/tracking/map_initializer.hpp"
 #include "stillslam/tracking/relocalizer.hpp"
 #include "stillslam/tracking/tracking_settings.hpp"
 
@@ -54,8 +55,9 @@ struct FramePoseRecord {
 
 class Tracker {
  public:
+  // `initializer` starts the map (see make_map_initializer).
   Tracker(Map& map, KeyframeDatabase& database, const Vocabulary& vocabulary, KeyframeSink& mapper,
-          TrackingSettings settings);
+          TrackingSettings settings, std::unique_ptr<MapInitializer> initializer);
 
   TrackingOutcome track(Frame frame);
 
@@ -78,7 +80,6 @@ class Tracker {
   void add_temporary_depth_points(Frame& last);
   void add_temporary_depth_lines(Frame& last);
   void replace_fused_landmarks(Frame& frame) const;
-  void compute_bow(Frame& frame) const;
   void maybe_insert_keyframe(Frame& frame, TrackingOutcome& outcome);
 
   Map& map_;
@@ -91,6 +92,7 @@ class Tracker {
   LineLandmarkMatcher line_matcher_;
   LocalMapTracker local_map_;
   Relocalizer relocalizer_;
+  std::unique_ptr<MapInitializer> initializer_;
 
   TrackingState state_ = TrackingState::not_initialised;
   std::optional<Frame> last_frame_;

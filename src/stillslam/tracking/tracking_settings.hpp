@@ -4,6 +4,7 @@
 #include "stillslam/features/orb_matcher.hpp"
 #include "stillslam/optimize/pose_optimizer.hpp"
 #include "stillslam/tracking/frame_builder.hpp"
+#include "stillslam/tracking/monocular_initializer_settings.hpp"
 
 namespace stillslam {
 
@@ -23,8 +24,9 @@ struct TrackingSettings {
   OrbMatcherSettings matcher;
   PoseOptimizerSettings pose;
   KeyframePolicySettings keyframes;
-  LineSettings lines;              // Lines.*: extraction, matching and weights of line landmarks
-  int min_initial_points = 500;    // depth keypoints needed to initialise the map (RGB-D)
+  LineSettings lines;            // Lines.*: extraction, matching and weights of line landmarks
+  int min_initial_points = 500;  // depth keypoints needed to initialise the map (RGB-D)
+  MonocularInitializerSettings monocular_initializer;  // Initializer.* (monocular rigs)
   float last_frame_radius = 7.0F;  // projection search radius from the last frame (RGB-D: 7)
   float local_map_radius = 1.0F;   // ... from the local map (3 just after relocalisation)
   int min_motion_matches = 20;     // below this the motion-model search is retried wider
@@ -38,5 +40,14 @@ struct TrackingSettings {
   // also treats a timestamp jump of over 1 s as a break).
   double max_frame_gap_s = 1.0;
 };
+
+// ORB-SLAM2's monocular values where they differ from RGB-D/stereo: a wider search from the last
+// frame (the motion model predicts worse without depth) and a keyframe as soon as tracking
+// sees under 90 % of the reference keyframe's landmarks (thRefRatio).
+inline TrackingSettings with_monocular_defaults(TrackingSettings settings) {
+  settings.last_frame_radius = 15.0F;
+  settings.keyframes.tracked_ratio = 0.9;
+  return settings;
+}
 
 }  // namespace stillslam
