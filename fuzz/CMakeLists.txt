@@ -7,6 +7,7 @@ endif()
 set(src ${PROJECT_SOURCE_DIR}/src/stillslam)
 add_library(stillslam_parsers STATIC
   ${src}/util/atomic_file.cpp
+  ${src}/util/byte_io.cpp
   ${src}/util/opencv_yaml.cpp
   ${src}/geometry/so3.cpp
   ${src}/geometry/se3.cpp
@@ -31,6 +32,21 @@ add_library(stillslam_parsers STATIC
   ${src}/loop/bow_vector.cpp
   ${src}/loop/vocabulary.cpp
   ${src}/loop/vocabulary_file.cpp
+  ${src}/semantics/sha256.cpp
+  ${src}/features/scale_pyramid.cpp
+  ${src}/features/feature_grid.cpp
+  ${src}/geometry/plucker_line.cpp
+  ${src}/map/frame.cpp
+  ${src}/map/keyframe.cpp
+  ${src}/map/landmark.cpp
+  ${src}/map/map_point.cpp
+  ${src}/map/map_line.cpp
+  ${src}/map/map.cpp
+  ${src}/map/distinctive_descriptor.cpp
+  ${src}/persistence/map_file_format.cpp
+  ${src}/persistence/map_encoding.cpp
+  ${src}/persistence/map_decoding.cpp
+  ${src}/persistence/map_file.cpp
   ${src}/util/json_file.cpp
   ${src}/benchmark/bench_jobs.cpp
   ${src}/benchmark/bench_results.cpp)
@@ -47,8 +63,10 @@ target_compile_options(stillslam_parsers PUBLIC ${stillslam_fuzz_flags})
 target_link_options(stillslam_parsers PUBLIC -fsanitize=address,undefined)
 
 foreach(target settings overrides tum_list rgbd_dataset trajectory euroc_camera euroc_csv vocabulary
-               ground_truth_masks bench_files)
+               ground_truth_masks bench_files map_file)
   add_executable(${target}_fuzzer ${target}_fuzzer.cpp)
   target_link_libraries(${target}_fuzzer PRIVATE stillslam_parsers stillslam_warnings)
+  target_compile_definitions(${target}_fuzzer PRIVATE
+                             STILLSLAM_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
   target_link_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer)
 endforeach()

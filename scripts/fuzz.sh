@@ -23,7 +23,7 @@ jobs="${STILLSLAM_JOBS:-$(nproc)}"
 build="$root/build-fuzz"
 shared="$root/../shared"
 targets=(settings overrides tum_list rgbd_dataset trajectory euroc_camera euroc_csv vocabulary
-  ground_truth_masks bench_files)
+  ground_truth_masks bench_files map_file)
 
 have_libfuzzer() {
   command -v clang++ >/dev/null 2>&1 &&

@@ -20,6 +20,7 @@ struct EvalArguments {
   std::filesystem::path ground_truth;
   std::filesystem::path estimate;
   std::string alignment = "se3";
+  std::filesystem::path alignment_source;
   double max_difference = AteOptions{}.max_difference;
   double rpe_delta = RpeOptions{}.delta;
   std::string rpe_unit = "s";
@@ -64,6 +65,15 @@ void run_eval(const EvalArguments& arguments) {
   AteOptions ate_options;
   ate_options.alignment = parse_alignment(arguments.alignment);
   ate_options.max_difference = arguments.max_difference;
+  if (!arguments.alignment_source.empty()) {
+    // Fitted on the other trajectory, then applied unchanged to this one.
+    const AteResult source =
+        compute_ate(ground_truth, read_tum_trajectory(arguments.alignment_source), ate_options);
+    ate_options.given_alignment = source.alignment;
+    std::cout << fmt::format("alignment ({}) fitted on {} (its ATE rmse {:.6f} m), applied as is\n",
+                             alignment_name(ate_options.alignment),
+                             arguments.alignment_source.string(), source.statistics.rmse);
+  }
   const AteResult ate = compute_ate(ground_truth, estimate, ate_options);
 
   RpeOptions rpe_options;
@@ -99,6 +109,9 @@ void add_eval_command(CLI::App& app) {
                    "ATE alignment: se3 (rigid, TUM), sim3 (with scale, monocular) or none")
       ->check(CLI::IsMember({"se3", "sim3", "none"}))
       ->capture_default_str();
+  command->add_option("--align-like", arguments->alignment_source,
+                      "fit the --align alignment on this other trajectory (e.g. the run that "
+                      "built a map) and apply it unchanged to --est");
   command
       ->add_option("--max-difference", arguments->max_difference,
                    "largest time difference (s) for associating poses in the ATE")

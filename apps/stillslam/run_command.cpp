@@ -23,6 +23,7 @@ struct RunArguments {
   std::filesystem::path settings;
   std::filesystem::path out;
   bool deterministic = false;
+  std::size_t first_frame = 0;
   std::size_t max_frames = 0;
   double playback_rate = 0.0;
   std::string tracker;
@@ -30,6 +31,7 @@ struct RunArguments {
   std::vector<std::string> overrides;
   std::filesystem::path draw_dynamics;
   BadFramePolicy bad_frames = BadFramePolicy::skip;
+  MapPersistence map;
 };
 
 void execute(const RunArguments& args) {
@@ -48,10 +50,11 @@ void execute(const RunArguments& args) {
   const auto dataset = open_run_dataset(args.dataset, sensor, settings);
   prepare_output_folder(args.out);
 
-  auto tracker =
-      make_tracker(settings, args.deterministic,
-                   resolve_vocabulary_file(settings, STILLSLAM_DEFAULT_VOCABULARY), sensor);
+  auto tracker = make_tracker(settings, args.deterministic,
+                              resolve_vocabulary_file(settings, STILLSLAM_DEFAULT_VOCABULARY),
+                              sensor, args.map);
   RunOptions options;
+  options.first_frame = args.first_frame;
   if (args.max_frames > 0) {
     options.max_frames = args.max_frames;
   }
@@ -117,8 +120,19 @@ void add_run_command(CLI::App& app) {
   run->add_option("--out", args->out, "output folder (created when missing)")->required();
   run->add_flag("--deterministic", args->deterministic,
                 "run mapping and loop closing in step with tracking (reproducible)");
-  run->add_option("--max-frames", args->max_frames, "only the first N frames")
+  run->add_option("--first-frame", args->first_frame,
+                  "start at this frame (0-based; the frames before it are not read)");
+  run->add_option("--max-frames", args->max_frames, "only N frames (from --first-frame)")
       ->check(CLI::PositiveNumber);
+  run->add_option("--load-map", args->map.load,
+                  "start from this map file (written by --save-map with the same camera and "
+                  "vocabulary): tracking relocalises into it");
+  run->add_option("--save-map", args->map.save,
+                  "write the final map (after the final bundle adjustment) to this file");
+  run->add_flag("--localize", args->map.localize,
+                "localization mode: track against the --load-map map without adding keyframes "
+                "or landmarks to it")
+      ->needs(run->get_option("--load-map"));
   auto* playback =
       run->add_option("--playback-rate", args->playback_rate,
                       "feed frames at R x their recorded timestamps, dropping those the system "

@@ -33,7 +33,9 @@ AteResult compute_ate(const Trajectory& ground_truth, const Trajectory& estimate
 
   AteResult result;
   result.options = options;
-  result.alignment = align_positions(est_positions, gt_positions, options.alignment);
+  result.alignment = options.given_alignment
+                         ? *options.given_alignment
+                         : align_positions(est_positions, gt_positions, options.alignment);
   std::vector<double> errors;
   errors.reserve(matches.size());
   for (std::size_t i = 0; i < matches.size(); ++i) {

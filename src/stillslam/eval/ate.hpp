@@ -2,6 +2,7 @@
 // Absolute trajectory error, reproducing TUM's evaluate_ate.py: associate the two trajectories
 // by timestamp (associate.py), align the estimate's positions onto the ground truth's in
 // closed form, and summarise the per-pair position error after alignment.
+#include <optional>
 #include <vector>
 
 #include "stillslam/eval/alignment.hpp"
@@ -15,6 +16,10 @@ struct AteOptions {
   double max_difference = 0.02;  // s, evaluate_ate.py --max_difference
   double offset = 0.0;           // s, added to the estimate's stamps (--offset)
   Alignment alignment = Alignment::se3;
+  // When set, used as the alignment instead of fitting one (`alignment` is then ignored): e.g.
+  // another run's, to score a run that continued in that run's frame (a loaded map) without
+  // re-aligning it on its own.
+  std::optional<Sim3> given_alignment;
 };
 
 struct AteFrameError {

@@ -18,15 +18,12 @@
 //
 // The tree layout (see VocabularyTree) makes the child counts enough to rebuild the links.
 #include <array>
-#include <bit>
-#include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 
 #include "stillslam/loop/vocabulary.hpp"
 #include "stillslam/util/atomic_file.hpp"
+#include "stillslam/util/byte_io.hpp"
 #include "stillslam/util/error.hpp"
 
 namespace stillslam {
@@ -40,63 +37,6 @@ constexpr std::size_t kHeaderBytes = 48;
 constexpr std::size_t kNodeBytes = 4 + kBinaryDescriptorBytes;
 constexpr std::size_t kWordBytes = 8;
 constexpr std::size_t kChecksumBytes = 8;
-
-std::uint64_t fnv1a64(const char* data, std::size_t size) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (std::size_t i = 0; i < size; ++i) {
-    hash ^= static_cast<std::uint8_t>(data[i]);
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
-
-class ByteWriter {
- public:
-  explicit ByteWriter(std::size_t capacity) { bytes_.reserve(capacity); }
-  void raw(const void* data, std::size_t size) {
-    bytes_.append(static_cast<const char*>(data), size);
-  }
-  void u32(std::uint32_t value) { little_endian(value, 4); }
-  void u64(std::uint64_t value) { little_endian(value, 8); }
-  void f64(double value) { u64(std::bit_cast<std::uint64_t>(value)); }
-  std::string take() { return std::move(bytes_); }
-  [[nodiscard]] const std::string& bytes() const { return bytes_; }
-
- private:
-  void little_endian(std::uint64_t value, int size) {
-    for (int i = 0; i < size; ++i) {
-      bytes_.push_back(static_cast<char>((value >> (8 * i)) & 0xffU));
-    }
-  }
-  std::string bytes_;
-};
-
-// Reads fields in order; the caller has already checked that the bytes are long enough.
-class ByteReader {
- public:
-  explicit ByteReader(const std::string& bytes, std::size_t offset = 0)
-      : bytes_(bytes), offset_(offset) {}
-  void raw(void* data, std::size_t size) {
-    std::memcpy(data, bytes_.data() + offset_, size);
-    offset_ += size;
-  }
-  std::uint32_t u32() { return static_cast<std::uint32_t>(little_endian(4)); }
-  std::uint64_t u64() { return little_endian(8); }
-  double f64() { return std::bit_cast<double>(u64()); }
-
- private:
-  std::uint64_t little_endian(int size) {
-    std::uint64_t value = 0;
-    for (int i = 0; i < size; ++i) {
-      value |= static_cast<std::uint64_t>(static_cast<std::uint8_t>(bytes_[offset_ + i]))
-               << (8 * i);
-    }
-    offset_ += static_cast<std::size_t>(size);
-    return value;
-  }
-  const std::string& bytes_;
-  std::size_t offset_;
-};
 
 void expect_field(const std::filesystem::path& source, const char* field, std::uint32_t value,
                   std::uint32_t expected) {
@@ -132,7 +72,7 @@ std::string Vocabulary::serialise() const {
   for (const double weight : word_weights_) {
     out.f64(weight);
   }
-  out.u64(fnv1a64(out.bytes().data(), out.bytes().size()));
+  out.u64(fnv1a64(out.bytes()));
   return out.take();
 }
 
@@ -142,7 +82,7 @@ Vocabulary Vocabulary::deserialise(const std::string& bytes, const std::filesyst
                             " bytes, shorter than the " +
                             std::to_string(kHeaderBytes + kChecksumBytes) + "-byte header");
   }
-  ByteReader in(bytes);
+  ByteReader in(bytes, source, "vocabulary");
   std::array<char, 8> magic{};
   in.raw(magic.data(), magic.size());
   if (magic != kMagic) {
@@ -172,7 +112,8 @@ Vocabulary Vocabulary::deserialise(const std::string& bytes, const std::filesyst
                             " unexpected bytes after the last word");
   }
   const std::size_t checked = bytes.size() - kChecksumBytes;
-  if (ByteReader(bytes, checked).u64() != fnv1a64(bytes.data(), checked)) {
+  if (ByteReader(bytes, source, "vocabulary", checked).u64() !=
+      fnv1a64(std::string_view(bytes).substr(0, checked))) {
     throw Error(source, "corrupt vocabulary: checksum mismatch");
   }
   tree.centres.resize(nodes);
@@ -200,25 +141,7 @@ void Vocabulary::save(const std::filesystem::path& file) const {
 }
 
 Vocabulary Vocabulary::load(const std::filesystem::path& file) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error)) {
-    throw Error(file, "vocabulary file does not exist or is not a regular file");
-  }
-  const auto size = std::filesystem::file_size(file, error);
-  if (error) {
-    throw Error(file, "cannot read the vocabulary's size: " + error.message());
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw Error(file, "cannot open the vocabulary for reading");
-  }
-  std::string bytes(size, '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(size));
-  if (in.gcount() != static_cast<std::streamsize>(size)) {
-    throw Error(file, "read failed after " + std::to_string(in.gcount()) + " of " +
-                          std::to_string(size) + " bytes");
-  }
-  return deserialise(bytes, file);
+  return deserialise(read_file_bytes(file, "vocabulary file"), file);
 }
 
 }  // namespace stillslam

@@ -174,6 +174,11 @@ void KeyFrame::change_parent(KeyFrame* parent) {
   }
 }
 
+void KeyFrame::restore_parent(KeyFrame* parent) {
+  change_parent(parent);
+  attached_to_tree_ = true;
+}
+
 void KeyFrame::set_bad() {
   if (id_ == 0 || bad_) {
     return;  // the origin anchors the map

@@ -72,6 +72,9 @@ class KeyFrame {
   [[nodiscard]] KeyFrame* parent() const { return parent_; }
   [[nodiscard]] const KeyframeSet& children() const { return children_; }
   void change_parent(KeyFrame* parent);
+  // A keyframe read from a map file: its place in the spanning tree is the saved one, and
+  // update_connections() must not attach it again.
+  void restore_parent(KeyFrame* parent);
   void add_loop_edge(KeyFrame* other) { loop_edges_.insert(other); }
   [[nodiscard]] const KeyframeSet& loop_edges() const { return loop_edges_; }
 

@@ -36,6 +36,8 @@ class Landmark : public LandmarkVisibility {
 
   [[nodiscard]] bool is_bad() const { return bad_; }
   [[nodiscard]] std::uint64_t first_keyframe_id() const { return first_keyframe_id_; }
+  // A landmark read from a map file: its first keyframe may be gone (culled) by now.
+  void restore_first_keyframe_id(std::uint64_t id) { first_keyframe_id_ = id; }
   [[nodiscard]] std::uint64_t created_in_frame() const { return created_in_frame_; }
 
   // Marks for algorithms that walk the map.

@@ -8,8 +8,25 @@
 
 namespace stillslam {
 
+// The statistics as numbers, for map files.
+struct VisibilityCounts {
+  int visible = 1;
+  int found = 1;
+  int consecutive_rejections = 0;
+};
+
 class LandmarkVisibility {
  public:
+  [[nodiscard]] VisibilityCounts counts() const {
+    return {visible_.load(std::memory_order_relaxed), found_.load(std::memory_order_relaxed),
+            consecutive_rejections_.load(std::memory_order_relaxed)};
+  }
+  // A landmark read from a map file continues from its saved statistics.
+  void restore_counts(const VisibilityCounts& counts) {
+    visible_.store(counts.visible, std::memory_order_relaxed);
+    found_.store(counts.found, std::memory_order_relaxed);
+    consecutive_rejections_.store(counts.consecutive_rejections, std::memory_order_relaxed);
+  }
   void increase_visible(int n = 1) { visible_.fetch_add(n, std::memory_order_relaxed); }
   void increase_found(int n = 1) { found_.fetch_add(n, std::memory_order_relaxed); }
   [[nodiscard]] double found_ratio() const {

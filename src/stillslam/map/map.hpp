@@ -22,6 +22,18 @@
 
 namespace stillslam {
 
+// Keyframes and landmarks made outside a map (read from a map file), handed to it whole.
+struct MapContents {
+  std::vector<std::unique_ptr<KeyFrame>> keyframes;  // by id
+  std::vector<std::unique_ptr<MapPoint>> points;     // by id
+  std::vector<std::unique_ptr<MapLine>> lines;       // by id
+  // Where new ids start (ids of objects culled before the map was saved are not reused); at
+  // least one past the largest id above.
+  std::uint64_t next_keyframe_id = 0;
+  std::uint64_t next_point_id = 0;
+  std::uint64_t next_line_id = 0;
+};
+
 class Map {
  public:
   Map() = default;
@@ -40,6 +52,9 @@ class Map {
                          std::uint64_t created_in_frame);
   MapLine* create_line(const LineSegment3d& segment_world, KeyFrame* reference,
                        std::uint64_t created_in_frame);
+  // Takes over `contents` (this map must be empty: throws std::logic_error otherwise). The
+  // objects keep their ids; new ones are numbered after the largest.
+  void adopt(MapContents contents);
   // Removes from the active sets; the object stays allocated (see above).
   void erase_keyframe(KeyFrame* keyframe);
   void erase_point(MapPoint* point);
@@ -55,15 +70,17 @@ class Map {
   [[nodiscard]] std::size_t point_count() const { return active_points_.size(); }
   [[nodiscard]] std::vector<MapLine*> lines() const;
   [[nodiscard]] std::size_t line_count() const { return active_lines_.size(); }
-  // Every keyframe ever created, culled ones included, by id: the trajectory of frames whose
-  // reference keyframe was culled is recovered through its parents.
+  // Every keyframe ever created or adopted, culled ones included, by id: the trajectory of
+  // frames whose reference keyframe was culled is recovered through its parents.
   [[nodiscard]] const std::vector<std::unique_ptr<KeyFrame>>& all_keyframes() const {
     return keyframe_storage_;
   }
   [[nodiscard]] KeyFrame* origin() const {
     return keyframe_storage_.empty() ? nullptr : keyframe_storage_.front().get();
   }
-  [[nodiscard]] std::uint64_t next_keyframe_id() const { return keyframe_storage_.size(); }
+  [[nodiscard]] std::uint64_t next_keyframe_id() const { return next_keyframe_id_; }
+  [[nodiscard]] std::uint64_t next_point_id() const { return next_point_id_; }
+  [[nodiscard]] std::uint64_t next_line_id() const { return next_line_id_; }
 
   // Bumped by loop closing and global BA so trackers know poses moved under them.
   void notify_big_change() { ++big_changes_; }
@@ -78,6 +95,9 @@ class Map {
   std::vector<std::unique_ptr<MapLine>> line_storage_;
   std::set<MapLine*, ById<MapLine>> active_lines_;
   std::uint64_t big_changes_ = 0;
+  std::uint64_t next_keyframe_id_ = 0;
+  std::uint64_t next_point_id_ = 0;
+  std::uint64_t next_line_id_ = 0;
 };
 
 }  // namespace stillslam

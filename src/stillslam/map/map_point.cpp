@@ -69,6 +69,13 @@ void MapPoint::update_normal_and_depth() {
   min_distance_ = max_distance_ / pyramid.scale(pyramid.levels() - 1);
 }
 
+void MapPoint::restore_normal_and_depth(const Eigen::Vector3d& normal, double min_distance,
+                                        double max_distance) {
+  normal_ = normal;
+  min_distance_ = min_distance;
+  max_distance_ = max_distance;
+}
+
 int MapPoint::predict_octave(double distance, const ScalePyramid& pyramid) const {
   const double ratio = max_distance_ / distance;
   int octave = static_cast<int>(std::ceil(std::log(ratio) / pyramid.log_scale_factor()));

@@ -7,6 +7,7 @@
 // reads them.
 #include <cstdint>
 #include <optional>
+#include <utility>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -39,6 +40,13 @@ class MapPoint : public Landmark {
   // keyframe's keypoint octave (ORB-SLAM's UpdateNormalAndDepth).
   void update_normal_and_depth();
   [[nodiscard]] const Eigen::Vector3d& normal() const { return normal_; }
+  // The range as UpdateNormalAndDepth measured it, before the 0.8 / 1.2 margins (map files).
+  [[nodiscard]] std::pair<double, double> measured_distance_range() const {
+    return {min_distance_, max_distance_};
+  }
+  // A point read from a map file keeps the normal and range it was saved with.
+  void restore_normal_and_depth(const Eigen::Vector3d& normal, double min_distance,
+                                double max_distance);
   [[nodiscard]] double min_distance() const { return 0.8 * min_distance_; }
   [[nodiscard]] double max_distance() const { return 1.2 * max_distance_; }
   // Pyramid level at which the point should appear from `distance` away.

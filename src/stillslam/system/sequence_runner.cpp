@@ -15,9 +15,15 @@ namespace stillslam {
 
 RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
                        const RunOptions& options, const ProgressCallback& progress) {
-  const std::size_t end =
-      options.max_frames ? std::min(*options.max_frames, dataset.size()) : dataset.size();
-  const FrameRange range{0, end};
+  if (options.first_frame >= dataset.size()) {
+    throw Error(dataset.root(), fmt::format("the first frame {} is past the last frame ({} frames)",
+                                            options.first_frame, dataset.size()));
+  }
+  const std::size_t available = dataset.size() - options.first_frame;
+  const std::size_t count =
+      options.max_frames ? std::min(*options.max_frames, available) : available;
+  const FrameRange range{options.first_frame, options.first_frame + count};
+  const std::size_t end = count;  // frames in the run, for the progress
   const auto source =
       options.playback_rate
           ? make_playback_source(dataset, range, *options.playback_rate, options.bad_frames)

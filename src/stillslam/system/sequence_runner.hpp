@@ -15,7 +15,8 @@
 namespace stillslam {
 
 struct RunOptions {
-  std::optional<std::size_t> max_frames;  // first N frames only
+  std::size_t first_frame = 0;            // frames before it are not read
+  std::optional<std::size_t> max_frames;  // N frames from first_frame only
   std::optional<double> playback_rate;    // feed at R x recorded time, dropping frames
   std::size_t prefetch_frames = 4;        // sequential mode only
   // A frame whose images cannot be used (missing, truncated, wrong size or type) is skipped
@@ -39,7 +40,8 @@ struct RunOutput {
 // Called after each frame with (frames handled, frames in the run).
 using ProgressCallback = std::function<void(std::size_t, std::size_t)>;
 
-// Throws Error when every frame of the run was skipped (nothing to track).
+// Throws Error when every frame of the run was skipped (nothing to track) and when
+// options.first_frame is not a frame of the dataset.
 RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
                        const RunOptions& options, const ProgressCallback& progress = {});
 

@@ -1,13 +1,16 @@
 #include "stillslam/system/slam_system.hpp"
 
+#include <spdlog/spdlog.h>
 #include <opencv2/imgproc.hpp>
 
 #include "stillslam/enhance/motion_deblur.hpp"
 #include "stillslam/loop/loop_closer.hpp"
 #include "stillslam/mapping/global_bundle_adjustment.hpp"
 #include "stillslam/mapping/local_mapper.hpp"
+#include "stillslam/persistence/map_file.hpp"
 #include "stillslam/system/mapping_runner.hpp"
 #include "stillslam/tracking/tracker.hpp"
+#include "stillslam/util/error.hpp"
 #include "stillslam/util/stopwatch.hpp"
 
 namespace stillslam {
@@ -47,6 +50,7 @@ class SlamSystem::Impl {
   Impl(std::shared_ptr<const CameraRig> rig, std::shared_ptr<const Vocabulary> vocabulary,
        SlamSettings settings, std::unique_ptr<ObjectDetector> detector)
       : settings_(for_run_mode(std::move(settings))),
+        rig_(rig),
         vocabulary_(std::move(vocabulary)),
         database_(vocabulary_->word_count()),
         frame_builder_(rig, settings_.orb, settings_.tracking.depth, settings_.tracking.stereo,
@@ -72,6 +76,32 @@ class SlamSystem::Impl {
       sink_ = std::move(threaded);
     }
     tracker_ = std::make_unique<Tracker>(map_, database_, *vocabulary_, *sink_, settings_.tracking);
+    const MapPersistence& persistence = settings_.persistence;
+    if (persistence.localize && persistence.load.empty()) {
+      throw Error("localization mode (--localize) needs a map to track against (--load-map FILE)");
+    }
+    if (!persistence.load.empty()) {
+      load_map(persistence.load);
+    }
+    tracker_->set_localization_only(persistence.localize);
+  }
+
+  // The whole file is decoded into new objects first (persistence/map_decoding.hpp); only then
+  // do the keyframe database and the map take them over.
+  void load_map(const std::filesystem::path& file) {
+    Stopwatch clock;
+    DecodedMap decoded = load_map_file(file, map_identity(*rig_, *vocabulary_), rig_, *vocabulary_);
+    for (const auto& keyframe : decoded.contents.keyframes) {
+      database_.add(keyframe.get());
+    }
+    loaded_keyframes_ = decoded.contents.keyframes.size();
+    const auto lock = map_.write_lock();
+    map_.adopt(std::move(decoded.contents));
+    next_frame_id_ = decoded.next_frame_id;
+    tracker_->start_in_loaded_map();
+    map_load_ms_ = clock.elapsed_ms();
+    spdlog::info("{}: loaded {} keyframes, {} points, {} lines in {:.1f} ms", file.string(),
+                 map_.keyframe_count(), map_.point_count(), map_.line_count(), map_load_ms_);
   }
 
   TrackingResult track(const RgbdFrame& input) {
@@ -179,11 +209,17 @@ class SlamSystem::Impl {
       threaded_mapping_->finish();
     }
     loop_closer_.finish();
-    if (settings_.mapping.final_global_ba) {
+    // Localization mode leaves the loaded map as it was.
+    if (settings_.mapping.final_global_ba && !settings_.persistence.localize) {
       Stopwatch clock;
       const auto lock = map_.write_lock();
       final_ba_ = adjust_whole_map(map_, settings_.mapping.final_ba);
       final_ba_ms_ = clock.elapsed_ms();
+    }
+    if (!settings_.persistence.save.empty()) {
+      const auto lock = map_.read_lock();
+      save_map_file(settings_.persistence.save, map_, map_identity(*rig_, *vocabulary_),
+                    next_frame_id_);
     }
   }
 
@@ -227,6 +263,10 @@ class SlamSystem::Impl {
         {"loops_closed", static_cast<double>(loop_closer_.loops_closed())},
         {"relocalisations", static_cast<double>(tracker_->relocalisations())},
         {"global_adjustments", static_cast<double>(loop_closer_.global_adjustments_applied())}};
+    if (!settings_.persistence.load.empty()) {
+      totals["keyframes_loaded"] = static_cast<double>(loaded_keyframes_);
+      totals["map_load_ms"] = map_load_ms_;
+    }
     if (final_ba_) {
       totals["final_ba_ms"] = final_ba_ms_;
       totals["final_ba_observations"] = static_cast<double>(final_ba_->observations);
@@ -239,6 +279,7 @@ class SlamSystem::Impl {
 
  private:
   SlamSettings settings_;
+  std::shared_ptr<const CameraRig> rig_;
   std::shared_ptr<const Vocabulary> vocabulary_;
   Map map_;
   KeyframeDatabase database_;
@@ -253,7 +294,9 @@ class SlamSystem::Impl {
   ThreadedMapping* threaded_mapping_ = nullptr;
   std::unique_ptr<Tracker> tracker_;
   std::uint64_t next_frame_id_ = 0;
-  bool finished_ = false;  // shutdown() ran
+  std::size_t loaded_keyframes_ = 0;
+  double map_load_ms_ = 0.0;  // reading, checking and handing over the map file
+  bool finished_ = false;     // shutdown() ran
   std::optional<GlobalBundleAdjustmentReport> final_ba_;
   double final_ba_ms_ = 0.0;
 };
@@ -265,7 +308,12 @@ SlamSystem::SlamSystem(std::shared_ptr<const CameraRig> rig,
                                    std::move(detector))) {}
 
 SlamSystem::~SlamSystem() {
-  impl_->shutdown();
+  try {
+    impl_->shutdown();
+  } catch (const std::exception& problem) {
+    // Only when the run ended without calling shutdown(): a destructor must not throw.
+    spdlog::error("shutting the SLAM system down: {}", problem.what());
+  }
 }
 
 TrackingResult SlamSystem::track(const RgbdFrame& frame) {

@@ -2,6 +2,7 @@
 // The RGB-D SLAM system: tracking, local mapping and loop closing composed by ownership.
 // Real-time mode runs local mapping on its own thread, fed through a keyframe queue;
 // deterministic mode runs it inline, in step with tracking, so a run reproduces bit for bit.
+#include <filesystem>
 #include <memory>
 
 #include "stillslam/dynamics/dynamic_rejection.hpp"
@@ -17,6 +18,14 @@
 
 namespace stillslam {
 
+// Keeping the map between runs (persistence/): the file to start from, the file the final map
+// goes to (after the final bundle adjustment), and ORB-SLAM2's localization mode.
+struct MapPersistence {
+  std::filesystem::path load;
+  std::filesystem::path save;
+  bool localize = false;  // needs `load`: track against it without changing it
+};
+
 struct SlamSettings {
   OrbExtractorSettings orb;
   TrackingSettings tracking;
@@ -24,12 +33,15 @@ struct SlamSettings {
   LoopSettings loop;
   DynamicRejectionSettings rejection;
   DeblurSettings enhance;
+  MapPersistence persistence;
   bool deterministic = false;
 };
 
 class SlamSystem final : public RgbdTracker {
  public:
-  // `detector` may be null only when settings.rejection's strategy is none.
+  // `detector` may be null only when settings.rejection's strategy is none. Throws
+  // stillslam::Error naming the map file when settings.persistence.load cannot be used, and for
+  // localize without a map to load.
   SlamSystem(std::shared_ptr<const CameraRig> rig, std::shared_ptr<const Vocabulary> vocabulary,
              SlamSettings settings, std::unique_ptr<ObjectDetector> detector = nullptr);
   ~SlamSystem() override;

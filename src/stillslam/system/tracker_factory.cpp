@@ -51,7 +51,7 @@ DynamicRejectionSettings rejection_settings(const Settings& settings) {
 
 std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool deterministic,
                                           const std::filesystem::path& vocabulary_file,
-                                          SensorKind sensor) {
+                                          SensorKind sensor, const MapPersistence& persistence) {
   if (sensor == SensorKind::monocular) {
     throw Error(
         "monocular mode is not implemented yet (issue 11, monocular part): run rgbd or "
@@ -61,6 +61,11 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
     case TrackerKind::rgbd_odometry:
       if (sensor != SensorKind::rgbd) {
         throw Error("--tracker rgbd-odometry needs depth images: it runs in rgbd mode only");
+      }
+      if (!persistence.load.empty() || !persistence.save.empty() || persistence.localize) {
+        throw Error(
+            "--tracker rgbd-odometry keeps no map: --load-map, --save-map and "
+            "--localize need the slam tracker");
       }
       return std::make_unique<RgbdOdometryTracker>(
           settings.camera.camera, settings.rgbd_odometry,
@@ -73,6 +78,7 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       slam.mapping.final_global_ba = settings.run.final_bundle_adjustment;
       slam.rejection = rejection_settings(settings);
       slam.enhance = settings.enhance;
+      slam.persistence = persistence;
       // A keyframe at least once a second when mapping idles (ORB-SLAM2: max frames = fps).
       slam.tracking.keyframes.max_frames = static_cast<int>(std::lround(settings.camera.fps));
       slam.tracking.max_frame_gap_s = settings.run.max_frame_gap_s;

@@ -8,6 +8,7 @@
 #include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/map/camera_rig.hpp"
 #include "stillslam/settings/settings.hpp"
+#include "stillslam/system/slam_system.hpp"
 
 namespace stillslam {
 
@@ -22,10 +23,11 @@ std::shared_ptr<const CameraRig> make_camera_rig(const Settings& settings, Senso
 // The dynamic-feature rejection stage's settings (Semantics.*, Dynamics.*).
 DynamicRejectionSettings rejection_settings(const Settings& settings);
 
-// Throws Error for the dense odometry on a sensor other than RGB-D and for a monocular sensor
-// (not implemented yet).
+// Throws Error for the dense odometry on a sensor other than RGB-D or with a map to load or
+// save, for a monocular sensor (not implemented yet), and the map file's errors.
 std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool deterministic,
                                           const std::filesystem::path& vocabulary_file,
-                                          SensorKind sensor = SensorKind::rgbd);
+                                          SensorKind sensor = SensorKind::rgbd,
+                                          const MapPersistence& persistence = {});
 
 }  // namespace stillslam

@@ -320,7 +320,7 @@ TrackingOutcome Tracker::track(Frame frame) {
     temporary_lines_.clear();
     // The map's first keyframe made its lines rather than matching them.
     outcome.line_matches = outcome.new_keyframe ? 0 : static_cast<int>(frame.matched_lines());
-    if (!outcome.new_keyframe) {
+    if (!outcome.new_keyframe && !localization_only_) {
       maybe_insert_keyframe(frame, outcome);
     }
     settle_pose_checks(frame.landmarks, frame.outliers);

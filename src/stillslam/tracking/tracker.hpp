@@ -59,6 +59,12 @@ class Tracker {
 
   TrackingOutcome track(Frame frame);
 
+  // The map was read from a file: tracking starts lost and relocalises into it.
+  void start_in_loaded_map() { state_ = TrackingState::lost; }
+  // ORB-SLAM2's localization mode: track against the map, insert no keyframes (so local
+  // mapping and loop closing never change it).
+  void set_localization_only(bool localization_only) { localization_only_ = localization_only; }
+
   [[nodiscard]] TrackingState state() const { return state_; }
   [[nodiscard]] int relocalisations() const { return relocalisations_; }
   // The next frame's T_camera_world by the constant-velocity motion model, when it has one
@@ -101,6 +107,7 @@ class Tracker {
   std::uint64_t last_keyframe_frame_ = 0;
   std::uint64_t last_relocalisation_frame_ = 0;
   int relocalisations_ = 0;
+  bool localization_only_ = false;
   // Depth points of the last frame that never became landmarks (ORB-SLAM2's "visual odometry"
   // points): owned here, valid for one frame.
   std::vector<std::unique_ptr<MapPoint>> temporary_points_;

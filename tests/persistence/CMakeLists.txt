@@ -1,0 +1,1 @@
+stillslam_add_test(persistence_tests unit map_file_test.cpp map_file_fuzz_test.cpp)
