@@ -54,6 +54,25 @@ TEST(ComputeAte, NoAlignmentMeasuresTheRawDifference) {
   EXPECT_NEAR(result.statistics.std, 0.0, 1e-12);
 }
 
+// A second session continued in the first one's frame is scored with the first one's alignment,
+// not re-fitted: here the second half of a trajectory that drifted by 0.1 m is scored with the
+// alignment of its first half, so the drift shows instead of being aligned away.
+TEST(ComputeAte, GivenAlignmentIsAppliedAsIs) {
+  const Trajectory gt = helix(80);
+  const Trajectory first_half(gt.begin(), gt.begin() + 40);
+  const Trajectory second_half(gt.begin() + 40, gt.end());
+  const AteResult first = compute_ate(gt, moved(first_half, kWorldChange));
+  const Sim3 drift(1.0, SE3(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.1, 0.0, 0.0)));
+  const Trajectory drifted = moved(moved(second_half, kWorldChange), drift);
+  AteOptions given;
+  given.given_alignment = first.alignment;
+  const AteResult scored = compute_ate(gt, drifted, given);
+  // kWorldChange's scale is 1, so the drift stays 0.1 m in the ground truth's frame.
+  EXPECT_NEAR(scored.statistics.rmse, 0.1, 1e-9);
+  EXPECT_NEAR(scored.statistics.std, 0.0, 1e-9);
+  EXPECT_LT(compute_ate(gt, drifted).statistics.rmse, 1e-9);  // re-fitting hides the drift
+}
+
 TEST(ComputeAte, Sim3AlignmentRemovesAnUnknownScale) {
   const Trajectory gt = helix(60);
   const Sim3 monocular(0.2, kWorldChange.rigid());
