@@ -8,6 +8,7 @@
 #include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/map/camera_rig.hpp"
 #include "stillslam/settings/settings.hpp"
+#include "stillslam/system/slam_system.hpp"
 
 namespace stillslam {
 
@@ -22,10 +23,12 @@ std::shared_ptr<const CameraRig> make_camera_rig(const Settings& settings, Senso
 // The dynamic-feature rejection stage's settings (Semantics.*, Dynamics.*).
 DynamicRejectionSettings rejection_settings(const Settings& settings);
 
-// Throws Error for the dense odometry on a sensor other than RGB-D. A monocular SLAM tracker
-// takes ORB-SLAM2's monocular tracking and mapping values (with_monocular_defaults).
+// Throws Error for the dense odometry on a sensor other than RGB-D or with a map to load or
+// save, and the map file's errors. A monocular SLAM tracker takes ORB-SLAM2's monocular
+// tracking and mapping values (with_monocular_defaults).
 std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool deterministic,
                                           const std::filesystem::path& vocabulary_file,
-                                          SensorKind sensor = SensorKind::rgbd);
+                                          SensorKind sensor = SensorKind::rgbd,
+                                          const MapPersistence& persistence = {});
 
 }  // namespace stillslam
