@@ -32,3 +32,10 @@ target_link_libraries(carried_mask_study PRIVATE stillslam stillslam_warnings CL
 # real-time system, RSS, map size and time per frame sampled (a plain program, JSON out).
 add_executable(soak_bench soak_bench.cpp)
 target_link_libraries(soak_bench PRIVATE stillslam stillslam_warnings CLI11::CLI11)
+
+# The dense map (issue 13, item 4): the people's share of a run's map against ground-truth masks,
+# and the picture of a map (plain programs).
+add_executable(dense_people_bench dense_people_bench.cpp)
+target_link_libraries(dense_people_bench PRIVATE stillslam stillslam_warnings CLI11::CLI11)
+add_executable(dense_picture dense_picture.cpp)
+target_link_libraries(dense_picture PRIVATE stillslam stillslam_warnings CLI11::CLI11)

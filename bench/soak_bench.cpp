@@ -28,27 +28,13 @@
 #include "stillslam/system.hpp"
 #include "stillslam/util/atomic_file.hpp"
 #include "stillslam/util/error.hpp"
+#include "stillslam/util/process_memory.hpp"
 #include "stillslam/util/stopwatch.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace stillslam;
-
-// Resident set size of this process in MiB (/proc/self/status, VmRSS in kB).
-double resident_mib() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmRSS:") {
-      double kib = 0.0;
-      status >> kib;
-      return kib / 1024.0;
-    }
-    status.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-  }
-  throw Error("/proc/self/status", "has no VmRSS line (not Linux?)");
-}
 
 double median(std::vector<double> values) {
   if (values.empty()) {

@@ -7,12 +7,14 @@
 
 #include "commands.hpp"
 #include "dataset_settings.hpp"
+#include "stillslam/dense/dense_map_builder.hpp"
 #include "stillslam/settings/settings.hpp"
 #include "stillslam/system/progress_display.hpp"
 #include "stillslam/system/run_dataset.hpp"
 #include "stillslam/system/run_outputs.hpp"
 #include "stillslam/system/stereo_setup.hpp"
 #include "stillslam/system/tracker_factory.hpp"
+#include "stillslam/util/error.hpp"
 #include "stillslam/util/termination_signals.hpp"
 
 namespace stillslam::cli {
@@ -29,6 +31,7 @@ struct RunArguments {
   std::string mode = "auto";
   std::vector<std::string> overrides;
   std::filesystem::path draw_dynamics;
+  bool dense_map = false;
   BadFramePolicy bad_frames = BadFramePolicy::skip;
 };
 
@@ -39,6 +42,9 @@ void execute(const RunArguments& args) {
   if (!args.tracker.empty()) {
     overrides.push_back("Run.tracker=" + args.tracker);
   }
+  if (args.dense_map) {
+    overrides.emplace_back("Dense.enabled=1");
+  }
   const SensorKind sensor =
       args.mode == "auto" ? sensor_of_folder(args.dataset) : *sensor_from_string(args.mode);
   require_folder_gives(args.dataset, sensor);  // first: what settings are needed depends on it
@@ -46,6 +52,9 @@ void execute(const RunArguments& args) {
   const auto& settings_file = loaded.file;
   Settings& settings = loaded.settings;
   const auto dataset = open_run_dataset(args.dataset, sensor, settings);
+  if (settings.dense.enabled && sensor != SensorKind::rgbd) {
+    throw Error(args.dataset, "--dense-map (Dense.enabled) needs depth images: rgbd mode only");
+  }
   prepare_output_folder(args.out);
 
   auto tracker =
@@ -94,6 +103,12 @@ void execute(const RunArguments& args) {
   }
   const auto metrics = write_run_outputs(args.out, output, description, dataset->ground_truth);
   std::cout << summary_line(output, metrics) << '\n';
+  if (settings.dense.enabled && !signals.received()) {
+    const DenseMapReport dense =
+        build_dense_map(*dataset->frames, tracker->keyframe_records(),
+                        *make_camera_rig(settings, sensor), settings.dense, args.out);
+    write_dense_map_report(args.out / "dense_map.json", dense);
+  }
   if (const int signal = signals.received(); signal != 0) {
     std::cout << "interrupted: the files hold the " << output.statistics.frames().size()
               << " frames tracked before the signal\n";
@@ -143,6 +158,10 @@ void add_run_command(CLI::App& app) {
           std::map<std::string, BadFramePolicy>{{"skip", BadFramePolicy::skip},
                                                 {"fail", BadFramePolicy::fail}},
           CLI::ignore_case));
+  run->add_flag("--dense-map", args->dense_map,
+                "after the run, fuse the keyframes' depth without their dynamic masks into "
+                "OUT/dense_map.ply (TSDF surface: points, normals, colours) and OUT/dense_map.bt "
+                "(OctoMap); the same as --set Dense.enabled=1");
   playback->excludes(run->get_option("--deterministic"));
   run->callback([args] { execute(*args); });
 }

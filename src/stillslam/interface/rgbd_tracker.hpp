@@ -11,6 +11,7 @@
 #include "stillslam/geometry/se3.hpp"
 #include "stillslam/interface/tracking_state.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
+#include "stillslam/util/run_length_mask.hpp"
 
 namespace stillslam {
 
@@ -57,6 +58,14 @@ struct TrackingResult {
   std::optional<LineCounts> lines;               // when the tracker uses line features
 };
 
+// A keyframe as the map holds it when the run is over, for what is built from the keyframes
+// afterwards (the dense map): its final pose and the pixels the dynamics stage called moving.
+struct KeyframeRecord {
+  double timestamp = 0.0;
+  SE3 camera_to_world;
+  RunLengthMask dynamic_mask;  // nothing set: no moving object (or no dynamics stage)
+};
+
 class RgbdTracker {
  public:
   RgbdTracker() = default;
@@ -73,6 +82,15 @@ class RgbdTracker {
   // per-frame poses returned by track() are final.
   [[nodiscard]] virtual std::optional<Trajectory> refined_trajectory() const {
     return std::nullopt;
+  }
+  // The final keyframes with their dynamic masks, when the tracker was asked to keep them (the
+  // SLAM system with keep_keyframe_masks); by default the keyframe poses without masks.
+  [[nodiscard]] virtual std::vector<KeyframeRecord> keyframe_records() const {
+    std::vector<KeyframeRecord> records;
+    for (const StampedPose& keyframe : keyframe_trajectory()) {
+      records.push_back({keyframe.timestamp, keyframe.pose, {}});
+    }
+    return records;
   }
   // Named totals for stats.json (keyframes, landmarks, loops closed, ...).
   [[nodiscard]] virtual std::map<std::string, double> counters() const { return {}; }

@@ -107,4 +107,7 @@ std::vector<SettingKey> enhance_setting_keys();
 // The Lines.* keys (line_setting_keys.cpp).
 std::vector<SettingKey> line_setting_keys();
 
+// The Dense.* keys (dense_setting_keys.cpp).
+std::vector<SettingKey> dense_setting_keys();
+
 }  // namespace stillslam

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "stillslam/camera/pinhole_camera.hpp"
+#include "stillslam/dense/dense_settings.hpp"
 #include "stillslam/dynamics/dynamics_settings.hpp"
 #include "stillslam/enhance/enhance_settings.hpp"
 #include "stillslam/features/line_settings.hpp"
@@ -120,6 +121,7 @@ struct Settings {
   DynamicsSettings dynamics;  // Dynamics.*
   DeblurSettings enhance;     // Enhance.*: image enhancement before tracking
   LineSettings lines;         // Lines.*: line features (YPL-SLAM), off by default
+  DenseSettings dense;        // Dense.*: the dense map after the run, off by default
 
   std::filesystem::path source_file;  // empty when built from defaults
   // Primary names (see describe()) of the keys that the file or an override set; every other

@@ -140,6 +140,13 @@ class SlamSystem::Impl {
     }
     result.state = outcome.state;
     result.is_keyframe = outcome.new_keyframe != nullptr;
+    if (result.is_keyframe && settings_.keep_keyframe_masks) {
+      // Every moving region, whether or not the frame counts as dynamic (eq. 3): what the
+      // dynamics stage would reject, drawn as dynamic_rejection draws it for re-extraction.
+      keyframe_masks_[outcome.new_keyframe->id()] = RunLengthMask::encode(
+          dynamic_region_mask(rejection.regions, rejection.classification.region_moving,
+                              image.grey.size(), settings_.rejection.dynamics.mask_margin_px));
+    }
     if (line_counts) {
       line_counts->matched = outcome.line_matches;
       line_counts->inliers = outcome.line_inliers;
@@ -194,6 +201,17 @@ class SlamSystem::Impl {
       trajectory.push_back({keyframe->timestamp(), keyframe->pose_inverse()});
     }
     return trajectory;
+  }
+
+  std::vector<KeyframeRecord> keyframe_records() const {
+    const auto lock = map_.read_lock();
+    std::vector<KeyframeRecord> records;
+    for (const KeyFrame* keyframe : map_.keyframes()) {
+      const auto mask = keyframe_masks_.find(keyframe->id());
+      records.push_back({keyframe->timestamp(), keyframe->pose_inverse(),
+                         mask == keyframe_masks_.end() ? RunLengthMask() : mask->second});
+    }
+    return records;
   }
 
   Trajectory refined_trajectory() const {
@@ -253,7 +271,8 @@ class SlamSystem::Impl {
   ThreadedMapping* threaded_mapping_ = nullptr;
   std::unique_ptr<Tracker> tracker_;
   std::uint64_t next_frame_id_ = 0;
-  bool finished_ = false;  // shutdown() ran
+  std::map<std::uint64_t, RunLengthMask> keyframe_masks_;  // by keyframe id (keep_keyframe_masks)
+  bool finished_ = false;                                  // shutdown() ran
   std::optional<GlobalBundleAdjustmentReport> final_ba_;
   double final_ba_ms_ = 0.0;
 };
@@ -276,6 +295,9 @@ Trajectory SlamSystem::keyframe_trajectory() const {
 }
 std::optional<Trajectory> SlamSystem::refined_trajectory() const {
   return impl_->refined_trajectory();
+}
+std::vector<KeyframeRecord> SlamSystem::keyframe_records() const {
+  return impl_->keyframe_records();
 }
 void SlamSystem::shutdown() {
   impl_->shutdown();

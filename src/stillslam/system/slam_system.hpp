@@ -25,6 +25,9 @@ struct SlamSettings {
   DynamicRejectionSettings rejection;
   DeblurSettings enhance;
   bool deterministic = false;
+  // Each keyframe keeps its frame's dynamic-object mask (run-length coded) for
+  // keyframe_records(), e.g. for the dense map (Dense.enabled).
+  bool keep_keyframe_masks = false;
 };
 
 class SlamSystem final : public RgbdTracker {
@@ -38,6 +41,7 @@ class SlamSystem final : public RgbdTracker {
   TrackingResult track(const RgbdFrame& frame) override;
   [[nodiscard]] Trajectory keyframe_trajectory() const override;
   [[nodiscard]] std::optional<Trajectory> refined_trajectory() const override;
+  [[nodiscard]] std::vector<KeyframeRecord> keyframe_records() const override;
   void shutdown() override;
   [[nodiscard]] std::map<std::string, double> counters() const override;
 

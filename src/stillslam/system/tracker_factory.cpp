@@ -78,6 +78,7 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       slam.tracking.max_frame_gap_s = settings.run.max_frame_gap_s;
       slam.tracking.stereo = settings.stereo.matcher;
       slam.tracking.lines = settings.lines;
+      slam.keep_keyframe_masks = settings.dense.enabled;
       auto vocabulary = std::make_shared<const Vocabulary>(Vocabulary::load(vocabulary_file));
       auto detector = make_detector_for(slam.rejection);
       return std::make_unique<SlamSystem>(make_camera_rig(settings, sensor), std::move(vocabulary),

@@ -1,1 +1,2 @@
-target_sources(stillslam PRIVATE atomic_file.cpp json_file.cpp opencv_yaml.cpp termination_signals.cpp)
+target_sources(stillslam PRIVATE atomic_file.cpp json_file.cpp opencv_yaml.cpp process_memory.cpp run_length_mask.cpp
+                                 termination_signals.cpp)

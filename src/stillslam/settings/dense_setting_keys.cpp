@@ -1,0 +1,44 @@
+// The keys of the dense map built after a run (dense/): on/off, TSDF and OctoMap resolution,
+// depth range and how far the dynamic masks are grown.
+#include <string>
+
+#include "stillslam/settings/setting_key_builders.hpp"
+
+namespace stillslam {
+
+std::vector<SettingKey> dense_setting_keys() {
+  using namespace setting_keys;  // NOLINT(google-build-using-namespace): the table's vocabulary
+  std::vector<SettingKey> keys;
+  keys.push_back(flag_key(
+      "Dense.enabled",
+      "1 = after the run, fuse the keyframes' depth (without their dynamic masks) into a TSDF "
+      "and an OctoMap and write dense_map.ply and dense_map.bt (as run --dense-map); 0 = off "
+      "(default)",
+      [](auto& s) -> auto& { return s.dense.enabled; }));
+  keys.push_back(real_key(
+      "Dense.voxelSize", {}, "TSDF voxel edge (m), > 0", kPositive,
+      [](auto& s) -> auto& { return s.dense.voxel_size; }));
+  keys.push_back(real_key(
+      "Dense.truncation", {}, "TSDF truncation distance (m), > 0", kPositive,
+      [](auto& s) -> auto& { return s.dense.truncation; }));
+  keys.push_back(real_key(
+      "Dense.maxDepth", {}, "depth beyond this (m) is left out of the dense map, > 0", kPositive,
+      [](auto& s) -> auto& { return s.dense.max_depth; }));
+  keys.push_back(int_key(
+      "Dense.maxWeight", "observations a TSDF voxel averages at most, >= 1", kAtLeastOne,
+      [](auto& s) -> auto& { return s.dense.max_weight; }));
+  keys.push_back(real_key(
+      "Dense.octomapResolution", {}, "OctoMap leaf edge (m), > 0", kPositive,
+      [](auto& s) -> auto& { return s.dense.octomap_resolution; }));
+  keys.push_back(int_key(
+      "Dense.octomapPixelStep",
+      "every n-th pixel in each direction is inserted into the OctoMap, >= 1", kAtLeastOne,
+      [](auto& s) -> auto& { return s.dense.octomap_pixel_step; }));
+  keys.push_back(int_key(
+      "Dense.maskDilation",
+      "pixels the dynamic masks are grown by before their depth is removed, >= 0", kNonNegative,
+      [](auto& s) -> auto& { return s.dense.mask_dilation_px; }));
+  return keys;
+}
+
+}  // namespace stillslam

@@ -1,0 +1,1 @@
+stillslam_add_test(dense_tests unit dense_map_test.cpp dense_frame_test.cpp)
