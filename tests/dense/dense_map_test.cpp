@@ -98,6 +98,7 @@ TEST_F(DenseMapOfTheDynamicRoom, PeopleStayOutWithTheirMasksAndGoInWithout) {
     EXPECT_EQ(run->ply_points, run->report.surface_points);
     EXPECT_GT(run->report.surface_points, 20000U);  // the room is there either way
     EXPECT_GT(run->report.occupied_leaves, 1000U);
+    EXPECT_GT(run->report.coloured_points, 0U);
   }
   EXPECT_GT(masked.report.masked_keyframes, 0U);
   EXPECT_EQ(unmasked.report.masked_keyframes, 0U);

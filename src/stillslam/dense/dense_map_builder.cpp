@@ -85,6 +85,7 @@ DenseMapReport build_dense_map(const FrameSequence& frames,
     }
   }
   cloud.colours = colouring.colours();
+  report.coloured_points = colouring.coloured();
   report.colour_seconds = clock.elapsed_ms() / 1000.0;
 
   clock.restart();
@@ -106,6 +107,7 @@ void write_dense_map_report(const std::filesystem::path& file, const DenseMapRep
   const nlohmann::json json{{"keyframes", report.keyframes},
                             {"masked_keyframes", report.masked_keyframes},
                             {"surface_points", report.surface_points},
+                            {"coloured_points", report.coloured_points},
                             {"occupied_leaves", report.occupied_leaves},
                             {"fuse_seconds", report.fuse_seconds},
                             {"read_ms_median", report.read_ms_median},

@@ -18,6 +18,7 @@ struct DenseMapReport {
   std::size_t keyframes = 0;         // fused
   std::size_t masked_keyframes = 0;  // of them, with a dynamic mask
   std::size_t surface_points = 0;
+  std::size_t coloured_points = 0;  // of them, seen by a keyframe (the others are grey)
   std::size_t occupied_leaves = 0;
   double fuse_seconds = 0.0;  // reading the images again, TSDF and OctoMap updates
   // Per keyframe, medians (ms): reading and masking its images, the TSDF update, the OctoMap's.

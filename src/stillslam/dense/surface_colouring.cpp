@@ -1,5 +1,6 @@
 #include "stillslam/dense/surface_colouring.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <tbb/parallel_for.h>
@@ -37,6 +38,11 @@ void SurfaceColouring::add(const DenseFrame& frame) {
     sums_[i] += cv::Vec3f(colour[0], colour[1], colour[2]);
     ++counts_[i];
   });
+}
+
+std::size_t SurfaceColouring::coloured() const {
+  return static_cast<std::size_t>(
+      std::count_if(counts_.begin(), counts_.end(), [](int count) { return count > 0; }));
 }
 
 std::vector<cv::Vec3b> SurfaceColouring::colours() const {

@@ -17,6 +17,8 @@ class SurfaceColouring {
   void add(const DenseFrame& frame);
   // One BGR colour per point; grey for points no keyframe coloured.
   [[nodiscard]] std::vector<cv::Vec3b> colours() const;
+  // Points that some keyframe coloured.
+  [[nodiscard]] std::size_t coloured() const;
 
  private:
   const SurfaceCloud& cloud_;

@@ -1,6 +1,7 @@
 #pragma once
 // A binary image kept as runs of equal pixels in row-major order: a keyframe's dynamic mask costs
-// a few hundred bytes instead of width x height, so every keyframe of a long run can keep one.
+// 4 bytes per run (two per row a mask crosses) instead of width x height bytes, so every
+// keyframe of a long run can keep one.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
