@@ -84,6 +84,7 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
         slam.tracking = with_monocular_defaults(std::move(slam.tracking));
         slam.mapping = with_monocular_defaults(std::move(slam.mapping));
       }
+      slam.keep_keyframe_masks = settings.dense.enabled;
       auto vocabulary = std::make_shared<const Vocabulary>(Vocabulary::load(vocabulary_file));
       auto detector = make_detector_for(slam.rejection);
       return std::make_unique<SlamSystem>(make_camera_rig(settings, sensor), std::move(vocabulary),
