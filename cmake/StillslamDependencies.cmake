@@ -14,3 +14,7 @@ endif()
 if(STILLSLAM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+# The viewer's web server: Debian's libcpp-httplib-dev.
+find_path(STILLSLAM_HTTPLIB_INCLUDE_DIR httplib.h REQUIRED)
+# Debian builds the header's implementation into libcpp-httplib.so.
+find_library(STILLSLAM_HTTPLIB_LIBRARY cpp-httplib REQUIRED)

@@ -20,6 +20,7 @@ add_library(stillslam_parsers STATIC
   ${src}/settings/enhance_setting_keys.cpp
   ${src}/settings/stereo_setting_keys.cpp
   ${src}/settings/line_setting_keys.cpp
+  ${src}/settings/viewer_setting_keys.cpp
   ${src}/semantics/coco_classes.cpp
   ${src}/io/tum_file_list.cpp
   ${src}/io/trajectory_io.cpp

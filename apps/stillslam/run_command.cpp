@@ -1,9 +1,11 @@
 // `stillslam run`: a dataset in, a trajectory, keyframes, stats and metrics out.
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "commands.hpp"
 #include "dataset_settings.hpp"
@@ -14,6 +16,8 @@
 #include "stillslam/system/stereo_setup.hpp"
 #include "stillslam/system/tracker_factory.hpp"
 #include "stillslam/util/termination_signals.hpp"
+#include "stillslam/viewer/live_viewer.hpp"
+#include "viewer_options.hpp"
 
 namespace stillslam::cli {
 namespace {
@@ -30,7 +34,22 @@ struct RunArguments {
   std::vector<std::string> overrides;
   std::filesystem::path draw_dynamics;
   BadFramePolicy bad_frames = BadFramePolicy::skip;
+  std::optional<ViewerAddress> viewer;  // --viewer [PORT], --viewer-address
+  double viewer_linger_s = 0.0;
 };
+
+// --viewer-linger: the page stays up with the final map for a while (or until Ctrl-C).
+void linger(const LiveViewer& viewer, double seconds, const TerminationSignals& signals) {
+  if (seconds <= 0.0) {
+    return;
+  }
+  std::cout << "viewer: " << viewer.url() << " shows the finished run for " << seconds
+            << " s (Ctrl-C to stop)" << std::endl;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end && !signals.stop_token().stop_requested()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+}
 
 void execute(const RunArguments& args) {
   // First, before any thread exists: SIGINT/SIGTERM then end the run after its frame.
@@ -69,6 +88,15 @@ void execute(const RunArguments& args) {
     options.rejection_pictures = args.draw_dynamics;
   }
 
+  std::optional<LiveViewer> viewer;
+  if (args.viewer) {
+    viewer.emplace(settings.viewer, *args.viewer, args.dataset.filename().string(),
+                   dataset->ground_truth,
+                   dataset->frames->size() > 0 ? dataset->frames->timestamp(0) : 0.0);
+    options.observer = &viewer->observer();
+    std::cout << "viewer: " << viewer->url() << std::endl;  // flushed: scripts wait for it
+  }
+
   RunOutput output;
   {
     ProgressDisplay progress;
@@ -94,7 +122,13 @@ void execute(const RunArguments& args) {
   }
   const auto metrics = write_run_outputs(args.out, output, description, dataset->ground_truth);
   std::cout << summary_line(output, metrics) << '\n';
-  if (const int signal = signals.received(); signal != 0) {
+  const int signal = signals.received();  // during the run (a later one only ends the linger)
+  if (viewer) {
+    viewer->finish(output);
+    std::cout << describe(viewer->cost()) << '\n';
+    linger(*viewer, args.viewer_linger_s, signals);
+  }
+  if (signal != 0) {
     std::cout << "interrupted: the files hold the " << output.statistics.frames().size()
               << " frames tracked before the signal\n";
     throw CLI::RuntimeError(128 + signal);  // the shell's code for a run ended by a signal
@@ -144,7 +178,23 @@ void add_run_command(CLI::App& app) {
                                                 {"fail", BadFramePolicy::fail}},
           CLI::ignore_case));
   playback->excludes(run->get_option("--deterministic"));
-  run->callback([args] { execute(*args); });
+  auto* viewer = run->add_option("--viewer",
+                                 "serve a live view of the run at http://127.0.0.1:PORT/ "
+                                 "(default port 8765)")
+                     ->expected(0, 1)
+                     ->check(CLI::Range(0, 65535));
+  auto* viewer_address = run->add_option("--viewer-address",
+                                         "the address --viewer listens on (default 127.0.0.1: "
+                                         "this machine only; 0.0.0.0 = every network)");
+  run->add_option("--viewer-linger", args->viewer_linger_s,
+                  "with --viewer: keep serving the finished run for this many seconds")
+      ->check(CLI::NonNegativeNumber);
+  run->callback([args, viewer, viewer_address] {
+    if (viewer->count() > 0 || viewer_address->count() > 0) {
+      args->viewer = viewer_address_from(*viewer, *viewer_address);
+    }
+    execute(*args);
+  });
 }
 
 }  // namespace stillslam::cli

@@ -8,6 +8,6 @@ target_link_libraries(stillslam
          nlohmann_json::nlohmann_json TBB::tbb Threads::Threads stillslam_sanitizers
   PRIVATE stillslam_warnings)
 
-foreach(stage util geometry camera settings io eval synth odometry enhance features semantics dynamics loop map matching tracking mapping solve optimize system report benchmark)
+foreach(stage util geometry camera settings io eval synth odometry enhance features semantics dynamics loop map matching tracking mapping solve optimize system report benchmark viewer)
   add_subdirectory(${stage})
 endforeach()

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stillslam/geometry/se3.hpp"
+#include "stillslam/interface/map_view.hpp"
 #include "stillslam/interface/tracking_state.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
 
@@ -27,6 +28,8 @@ struct KeypointRejection {
   std::vector<cv::Point2f> kept;
   int regions = 0;  // detected objects the class policy lists
   bool dynamic_frame = false;
+  std::vector<cv::Rect2f> boxes;  // those objects' boxes (undistorted pixels), for drawing
+  cv::Mat dynamic_mask;           // CV_8U, 255 = moving object; shared, never written
 };
 
 // What image enhancement saw and did before the frame's features were found.
@@ -76,6 +79,8 @@ class RgbdTracker {
   }
   // Named totals for stats.json (keyframes, landmarks, loops closed, ...).
   [[nodiscard]] virtual std::map<std::string, double> counters() const { return {}; }
+  // The map's landmarks, keyframes and covisibility now; nullopt for trackers without a map.
+  [[nodiscard]] virtual std::optional<MapView> map_view() const { return std::nullopt; }
   // Stops background work; the tracker's results are final afterwards.
   virtual void shutdown() {}
 };

@@ -3,3 +3,4 @@ target_sources(stillslam PRIVATE tum_file_list.cpp image_validation.cpp rgbd_dat
                                  frame_prefetcher.cpp frame_sequence.cpp)
 target_sources(stillslam PRIVATE euroc_dataset.cpp)
 target_sources(stillslam PRIVATE ground_truth_masks.cpp)
+target_sources(stillslam PRIVATE map_files.cpp)

@@ -23,4 +23,15 @@ cv::Mat draw_keypoint_rejection(const cv::Mat& colour, const KeypointRejection& 
   return picture;
 }
 
+void draw_dynamic_objects(cv::Mat& picture, const KeypointRejection& rejection) {
+  if (!rejection.dynamic_mask.empty() && rejection.dynamic_mask.size() == picture.size()) {
+    cv::Mat tinted = picture.clone();
+    tinted.setTo(cv::Scalar(40, 40, 230), rejection.dynamic_mask);
+    cv::addWeighted(picture, 0.65, tinted, 0.35, 0.0, picture);
+  }
+  for (const cv::Rect2f& box : rejection.boxes) {
+    cv::rectangle(picture, box, cv::Scalar(0, 215, 255), 2);
+  }
+}
+
 }  // namespace stillslam

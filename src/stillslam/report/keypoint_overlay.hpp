@@ -11,4 +11,8 @@ namespace stillslam {
                                               const KeypointRejection& rejection,
                                               const cv::Mat& ground_truth_mask = {});
 
+// Tints the dynamic mask red and outlines the detected objects' boxes in `picture` (the colour
+// frame the rejection came from), under the keypoints draw_keypoint_rejection adds.
+void draw_dynamic_objects(cv::Mat& picture, const KeypointRejection& rejection);
+
 }  // namespace stillslam

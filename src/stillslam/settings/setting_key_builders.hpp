@@ -103,6 +103,8 @@ std::vector<SettingKey> stereo_setting_keys();
 
 // The Enhance.* keys (enhance_setting_keys.cpp).
 std::vector<SettingKey> enhance_setting_keys();
+// The Viewer.* keys (viewer_setting_keys.cpp).
+std::vector<SettingKey> viewer_setting_keys();
 
 // The Lines.* keys (line_setting_keys.cpp).
 std::vector<SettingKey> line_setting_keys();

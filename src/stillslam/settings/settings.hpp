@@ -19,6 +19,7 @@
 #include "stillslam/semantics/class_policy.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/semantics/object_detector.hpp"
+#include "stillslam/viewer/viewer_settings.hpp"
 
 namespace stillslam {
 
@@ -120,6 +121,7 @@ struct Settings {
   DynamicsSettings dynamics;  // Dynamics.*
   DeblurSettings enhance;     // Enhance.*: image enhancement before tracking
   LineSettings lines;         // Lines.*: line features (YPL-SLAM), off by default
+  ViewerSettings viewer;      // Viewer.*: the browser viewer (run --viewer)
 
   std::filesystem::path source_file;  // empty when built from defaults
   // Primary names (see describe()) of the keys that the file or an override set; every other

@@ -5,6 +5,7 @@
 #include "stillslam/eval/ate.hpp"
 #include "stillslam/eval/evaluation_json.hpp"
 #include "stillslam/eval/rpe.hpp"
+#include "stillslam/io/map_files.hpp"
 #include "stillslam/io/trajectory_io.hpp"
 #include "stillslam/util/atomic_file.hpp"
 #include "stillslam/util/error.hpp"
@@ -26,8 +27,9 @@ RpeResult relative_pose_error(const Trajectory& ground_truth, const Trajectory& 
 
 bool is_stale_temporary(const std::filesystem::path& file) {
   const std::string name = file.filename().string();
-  for (const char* output : {RunFiles::trajectory, RunFiles::keyframes, RunFiles::stats,
-                             RunFiles::metrics, RunFiles::ground_truth}) {
+  for (const char* output :
+       {RunFiles::trajectory, RunFiles::keyframes, RunFiles::stats, RunFiles::metrics,
+        RunFiles::ground_truth, MapFiles::json, MapFiles::ply}) {
     if (name.starts_with("." + std::string(output) + ".tmp")) {
       return true;
     }
@@ -80,6 +82,9 @@ std::optional<nlohmann::json> write_run_outputs(const std::filesystem::path& out
   stats["frames"] = output.statistics.frames_json();
   stats["skipped"] = output.statistics.skipped_json();
   write_file_atomically(out_dir / RunFiles::stats, stats.dump(1));
+  if (output.map) {
+    write_map_files(out_dir, *output.map);
+  }
 
   if (!ground_truth || output.trajectory.size() < 2) {
     return std::nullopt;

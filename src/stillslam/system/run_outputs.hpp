@@ -1,7 +1,8 @@
 #pragma once
 // Everything `stillslam run` leaves in its output folder, each file written atomically:
 // trajectory.txt, keyframes.txt (TUM format, camera-to-world), stats.json, and with ground
-// truth groundtruth.txt (the dataset's, for the report) and metrics.json.
+// truth groundtruth.txt (the dataset's, for the report) and metrics.json; with a map (the SLAM
+// tracker) map.json and map.ply (io/map_files.hpp).
 #include <filesystem>
 #include <optional>
 #include <string>

@@ -79,40 +79,44 @@ nlohmann::json to_json(const KeypointConfusion& confusion) {
 
 }  // namespace
 
+nlohmann::json frame_record_json(const FrameRecord& frame) {
+  nlohmann::json timings = nlohmann::json::object();
+  for (const auto& stage : frame.stage_times) {
+    timings[stage.stage] = stage.ms;
+  }
+  nlohmann::json entry = {{"index", frame.index},
+                          {"timestamp", frame.timestamp},
+                          {"state", to_string(frame.state)},
+                          {"keyframe", frame.is_keyframe},
+                          {"features", frame.features},
+                          {"timings_ms", timings}};
+  if (frame.enhancement) {
+    entry["enhance"] = {{"blur", frame.enhancement->blur},
+                        {"blur_horizontal", frame.enhancement->blur_horizontal},
+                        {"blur_vertical", frame.enhancement->blur_vertical},
+                        {"enhanced", frame.enhancement->enhanced},
+                        {"kernel_px", frame.enhancement->kernel_px}};
+  }
+  if (frame.rejected_keypoints) {
+    entry["dynamics"] = {{"rejected_keypoints", *frame.rejected_keypoints},
+                         {"regions", frame.regions},
+                         {"dynamic_frame", frame.dynamic_frame}};
+    if (frame.confusion) {
+      entry["dynamics"]["confusion"] = to_json(*frame.confusion);
+    }
+  }
+  if (frame.lines) {
+    entry["lines"] = {{"extracted", frame.lines->extracted},
+                      {"matched", frame.lines->matched},
+                      {"inliers", frame.lines->inliers}};
+  }
+  return entry;
+}
+
 nlohmann::json RunStatistics::frames_json() const {
   auto frames = nlohmann::json::array();
   for (const auto& frame : frames_) {
-    nlohmann::json timings = nlohmann::json::object();
-    for (const auto& stage : frame.stage_times) {
-      timings[stage.stage] = stage.ms;
-    }
-    nlohmann::json entry = {{"index", frame.index},
-                            {"timestamp", frame.timestamp},
-                            {"state", to_string(frame.state)},
-                            {"keyframe", frame.is_keyframe},
-                            {"features", frame.features},
-                            {"timings_ms", timings}};
-    if (frame.enhancement) {
-      entry["enhance"] = {{"blur", frame.enhancement->blur},
-                          {"blur_horizontal", frame.enhancement->blur_horizontal},
-                          {"blur_vertical", frame.enhancement->blur_vertical},
-                          {"enhanced", frame.enhancement->enhanced},
-                          {"kernel_px", frame.enhancement->kernel_px}};
-    }
-    if (frame.rejected_keypoints) {
-      entry["dynamics"] = {{"rejected_keypoints", *frame.rejected_keypoints},
-                           {"regions", frame.regions},
-                           {"dynamic_frame", frame.dynamic_frame}};
-      if (frame.confusion) {
-        entry["dynamics"]["confusion"] = to_json(*frame.confusion);
-      }
-    }
-    if (frame.lines) {
-      entry["lines"] = {{"extracted", frame.lines->extracted},
-                        {"matched", frame.lines->matched},
-                        {"inliers", frame.lines->inliers}};
-    }
-    frames.push_back(std::move(entry));
+    frames.push_back(frame_record_json(frame));
   }
   return frames;
 }

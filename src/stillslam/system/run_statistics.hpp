@@ -27,8 +27,11 @@ struct FrameRecord {
   bool dynamic_frame = false;
   std::optional<KeypointConfusion> confusion;
   std::optional<EnhancementReport> enhancement;  // blur and deblurring, when measured
-  std::optional<LineCounts> lines;  // when the tracker uses line features
+  std::optional<LineCounts> lines;               // when the tracker uses line features
 };
+
+// One frame as stats.json's "frames" lists it (also the viewer's live frame data).
+[[nodiscard]] nlohmann::json frame_record_json(const FrameRecord& frame);
 
 struct TimingSummary {
   std::size_t count = 0;

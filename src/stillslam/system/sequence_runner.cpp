@@ -77,6 +77,9 @@ RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
                              draw_keypoint_rejection(frame.colour, *result.rejection, mask));
       }
     }
+    if (options.observer != nullptr) {
+      options.observer->frame_tracked(frame, result, record, tracker);
+    }
     output.statistics.add(std::move(record));
     if (result.pose) {
       output.trajectory.push_back({frame.timestamp, *result.pose});
@@ -100,6 +103,7 @@ RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
   }
   output.keyframes = tracker.keyframe_trajectory();
   output.tracker_counters = tracker.counters();
+  output.map = tracker.map_view();
   output.statistics.set_dropped_frames(source->dropped());
   output.statistics.set_wall_seconds(wall.elapsed_ms() / 1000.0);
   return output;

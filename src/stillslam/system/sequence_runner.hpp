@@ -10,6 +10,7 @@
 #include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/io/frame_sequence.hpp"
 #include "stillslam/io/ground_truth_masks.hpp"
+#include "stillslam/system/frame_observer.hpp"
 #include "stillslam/system/run_statistics.hpp"
 
 namespace stillslam {
@@ -27,6 +28,8 @@ struct RunOptions {
   std::optional<GroundTruthMasks> ground_truth_masks;
   // When set, a PNG per frame of the kept and rejected keypoints goes here.
   std::filesystem::path rejection_pictures;
+  // Told of every tracked frame when set (the viewer); not owned.
+  FrameObserver* observer = nullptr;
 };
 
 struct RunOutput {
@@ -34,6 +37,7 @@ struct RunOutput {
   Trajectory keyframes;
   RunStatistics statistics;
   std::map<std::string, double> tracker_counters;
+  std::optional<MapView> map;  // the final map, for trackers that build one
 };
 
 // Called after each frame with (frames handled, frames in the run).

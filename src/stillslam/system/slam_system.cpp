@@ -122,6 +122,10 @@ class SlamSystem::Impl {
       }
       report.regions = static_cast<int>(rejection.regions.size());
       report.dynamic_frame = rejection.semantics.dynamic_frame;
+      for (const SemanticRegion& region : rejection.regions) {
+        report.boxes.push_back(region.detection.box);
+      }
+      report.dynamic_mask = rejection.semantics.dynamic_mask;
       result.rejection = std::move(report);
     }
     frame.semantics = std::move(rejection.semantics);
@@ -217,6 +221,27 @@ class SlamSystem::Impl {
   }
 
   const Map& map() const { return map_; }
+
+  // Copied under the read lock: tracking and mapping wait only for the copy.
+  MapView map_view() const {
+    const auto lock = map_.read_lock();
+    MapView view;
+    const std::vector<MapPoint*> points = map_.points();
+    view.landmarks.reserve(points.size());
+    for (const MapPoint* point : points) {
+      view.landmarks.push_back(point->position().cast<float>());
+    }
+    for (const KeyFrame* keyframe : map_.keyframes()) {
+      view.keyframes.push_back({keyframe->id(), keyframe->timestamp(), keyframe->pose_inverse()});
+      for (const auto& [other, weight] : keyframe->connections()) {
+        if (other->id() > keyframe->id() && !other->is_bad()) {
+          view.covisibility.push_back({keyframe->id(), other->id(), weight});
+        }
+      }
+    }
+    return view;
+  }
+
   std::map<std::string, double> counters() const {
     const auto lock = map_.read_lock();
     std::map<std::string, double> totals{
@@ -282,6 +307,9 @@ void SlamSystem::shutdown() {
 }
 std::map<std::string, double> SlamSystem::counters() const {
   return impl_->counters();
+}
+std::optional<MapView> SlamSystem::map_view() const {
+  return impl_->map_view();
 }
 const Map& SlamSystem::map() const {
   return impl_->map();

@@ -40,6 +40,7 @@ class SlamSystem final : public RgbdTracker {
   [[nodiscard]] std::optional<Trajectory> refined_trajectory() const override;
   void shutdown() override;
   [[nodiscard]] std::map<std::string, double> counters() const override;
+  [[nodiscard]] std::optional<MapView> map_view() const override;
 
   [[nodiscard]] const Map& map() const;
   [[nodiscard]] int loops_closed() const;

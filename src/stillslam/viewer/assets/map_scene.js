@@ -1,0 +1,234 @@
+// The 3-D map: landmarks, keyframe frusta, covisibility edges, the current camera, the estimated
+// trajectory and the ground truth, drawn with three.js (Debian's libjs-three, r111, which ships
+// no OrbitControls: OrbitControl below is our own). Shared by the live/offline viewer and
+// report.html. Poses are [tx, ty, tz, qx, qy, qz, qw], camera-to-world; the world is the first
+// camera's frame (x right, y down, z forward), shown turned so that "up" is up on screen.
+'use strict';
+
+class OrbitControl {
+  constructor(camera, element, onChange) {
+    this.camera = camera;
+    this.onChange = onChange;
+    this.target = new THREE.Vector3();
+    this.distance = 4;
+    this.azimuth = -0.6;   // radians around the vertical axis
+    this.elevation = 0.5;  // radians above the horizon
+    this.drag = null;
+    element.addEventListener('contextmenu', (e) => e.preventDefault());
+    element.addEventListener('pointerdown', (e) => {
+      this.drag = { x: e.clientX, y: e.clientY, pan: e.button !== 0 || e.shiftKey };
+      element.setPointerCapture(e.pointerId);
+    });
+    element.addEventListener('pointerup', () => { this.drag = null; });
+    element.addEventListener('pointermove', (e) => {
+      if (!this.drag) return;
+      const dx = e.clientX - this.drag.x;
+      const dy = e.clientY - this.drag.y;
+      this.drag.x = e.clientX;
+      this.drag.y = e.clientY;
+      if (this.drag.pan) this.pan(dx, dy); else this.rotate(dx, dy);
+    });
+    element.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      this.distance = Math.min(500, Math.max(0.05, this.distance * Math.exp(e.deltaY * 0.001)));
+      this.update();
+    }, { passive: false });
+    this.update();
+  }
+
+  rotate(dx, dy) {
+    this.azimuth -= dx * 0.006;
+    this.elevation = Math.min(1.55, Math.max(-1.55, this.elevation + dy * 0.006));
+    this.update();
+  }
+
+  pan(dx, dy) {
+    // Move the target in the camera's screen plane, scaled so the map follows the pointer.
+    const scale = this.distance * 0.0016;
+    const right = new THREE.Vector3().setFromMatrixColumn(this.camera.matrix, 0);
+    const up = new THREE.Vector3().setFromMatrixColumn(this.camera.matrix, 1);
+    this.target.addScaledVector(right, -dx * scale).addScaledVector(up, dy * scale);
+    this.update();
+  }
+
+  frame(box) {
+    // Looks at a bounding box from far enough to see it whole.
+    if (box.isEmpty()) return;
+    box.getCenter(this.target);
+    const size = box.getSize(new THREE.Vector3()).length();
+    this.distance = Math.max(0.5, size * 1.1);
+    this.update();
+  }
+
+  update() {
+    const c = Math.cos(this.elevation);
+    const offset = new THREE.Vector3(c * Math.sin(this.azimuth), Math.sin(this.elevation),
+                                     c * Math.cos(this.azimuth)).multiplyScalar(this.distance);
+    this.camera.position.copy(this.target).add(offset);
+    this.camera.lookAt(this.target);
+    this.camera.updateMatrixWorld();
+    if (this.onChange) this.onChange();
+  }
+}
+
+function poseMatrix(pose) {
+  const m = new THREE.Matrix4();
+  m.compose(new THREE.Vector3(pose[0], pose[1], pose[2]),
+            new THREE.Quaternion(pose[3], pose[4], pose[5], pose[6]), new THREE.Vector3(1, 1, 1));
+  return m;
+}
+
+// The 8 line segments of a camera frustum (apex and image-plane corners), camera frame.
+function frustumSegments(size) {
+  const w = size, h = size * 0.75, z = size * 0.8;
+  const corners = [[-w, -h, z], [w, -h, z], [w, h, z], [-w, h, z]];
+  const segments = [];
+  for (let i = 0; i < 4; ++i) {
+    segments.push([0, 0, 0], corners[i], corners[i], corners[(i + 1) % 4]);
+  }
+  return segments.map((p) => new THREE.Vector3(p[0], p[1], p[2]));
+}
+
+function lineGeometry(flat) {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(flat, 3));
+  return geometry;
+}
+
+class MapScene {
+  constructor(container) {
+    this.container = container;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    this.renderer.setClearColor(0x0d1014);
+    container.appendChild(this.renderer.domElement);
+    this.scene = new THREE.Scene();
+    this.camera = new THREE.PerspectiveCamera(55, 1, 0.01, 1000);
+    this.world = new THREE.Group();
+    this.world.rotation.x = Math.PI;  // camera frame y down, z forward -> screen y up
+    this.scene.add(this.world);
+    const grid = new THREE.GridHelper(10, 20, 0x2a3340, 0x1c232c);
+    grid.position.y = -1.2;
+    this.scene.add(grid);
+    this.layers = {};
+    this.drawnLandmarks = 0;
+    this.drawnKeyframes = 0;
+    this.follow = false;
+    this.framed = false;
+    this.frustumTemplate = frustumSegments(0.06);
+    this.control = new OrbitControl(this.camera, this.renderer.domElement, () => this.render());
+    this.currentCamera = this.makeCurrentCamera();
+    window.addEventListener('resize', () => this.resize());
+    this.resize();
+  }
+
+  makeCurrentCamera() {
+    const flat = [];
+    for (const p of frustumSegments(0.12)) flat.push(p.x, p.y, p.z);
+    const camera = new THREE.LineSegments(lineGeometry(flat),
+                                          new THREE.LineBasicMaterial({ color: 0xff9f1c }));
+    camera.matrixAutoUpdate = false;
+    camera.visible = false;
+    this.world.add(camera);
+    return camera;
+  }
+
+  resize() {
+    const width = Math.max(1, this.container.clientWidth);
+    const height = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(width, height);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.render();
+  }
+
+  replace(name, object) {
+    if (this.layers[name]) {
+      this.world.remove(this.layers[name]);
+      this.layers[name].geometry.dispose();
+      this.layers[name].material.dispose();
+    }
+    this.layers[name] = object;
+    if (object) this.world.add(object);
+  }
+
+  setMap(map) {
+    const points = [];
+    for (const p of map.landmarks) points.push(p[0], p[1], p[2]);
+    this.replace('landmarks', new THREE.Points(lineGeometry(points), new THREE.PointsMaterial(
+        { color: 0xc8ccd4, size: 2, sizeAttenuation: false })));
+    this.drawnLandmarks = points.length / 3;
+
+    const frusta = [];
+    const centres = {};
+    for (const keyframe of map.keyframes) {
+      const m = poseMatrix(keyframe.pose);
+      for (const p of this.frustumTemplate) {
+        const q = p.clone().applyMatrix4(m);
+        frusta.push(q.x, q.y, q.z);
+      }
+      centres[keyframe.id] = keyframe.pose;
+    }
+    this.replace('keyframes', new THREE.LineSegments(lineGeometry(frusta),
+        new THREE.LineBasicMaterial({ color: 0x5fb3f3 })));
+    this.drawnKeyframes = map.keyframes.length;
+
+    const edges = [];
+    for (const [a, b] of map.covisibility) {
+      if (!centres[a] || !centres[b]) continue;
+      edges.push(centres[a][0], centres[a][1], centres[a][2], centres[b][0], centres[b][1], centres[b][2]);
+    }
+    const covisibility = new THREE.LineSegments(lineGeometry(edges), new THREE.LineBasicMaterial(
+        { color: 0x7a5cff, transparent: true, opacity: 0.35 }));
+    covisibility.visible = this.showCovisibility || false;
+    this.replace('covisibility', covisibility);
+
+    this.setLine('trajectory', map.trajectory || [], 0xe05fd3);
+    if (!this.framed && this.drawnLandmarks > 0) {
+      this.framed = true;
+      this.control.frame(new THREE.Box3().setFromObject(this.world));
+    }
+    this.render();
+  }
+
+  setLine(name, flat, color) {
+    const line = new THREE.Line(lineGeometry(flat), new THREE.LineBasicMaterial({ color }));
+    if (this.layers[name]) line.visible = this.layers[name].visible;
+    this.replace(name, line);
+  }
+
+  setGroundTruth(flat) {
+    this.setLine('truth', flat, 0x56d364);
+    this.render();
+  }
+
+  setVisible(name, visible) {
+    if (name === 'covisibility') this.showCovisibility = visible;
+    if (this.layers[name]) this.layers[name].visible = visible;
+    this.render();
+  }
+
+  setCurrentPose(pose) {
+    if (!pose) {
+      this.currentCamera.visible = false;
+    } else {
+      this.currentCamera.matrix.copy(poseMatrix(pose));
+      this.currentCamera.matrixWorldNeedsUpdate = true;
+      this.currentCamera.visible = true;
+      if (this.follow) {
+        const centre = new THREE.Vector3(pose[0], pose[1], pose[2]);
+        this.world.updateMatrixWorld();
+        this.control.target.copy(centre.applyMatrix4(this.world.matrixWorld));
+        this.control.update();
+        return;
+      }
+    }
+    this.render();
+  }
+
+  render() {
+    this.renderer.render(this.scene, this.camera);
+  }
+}
+
+window.StillslamMapScene = MapScene;
