@@ -39,12 +39,15 @@ std::string wait_for_url(const std::filesystem::path& log, pid_t pid) {
 }
 
 std::string chromium(const std::string& extra, const std::string& url) {
-  // SwiftShader gives headless Chromium WebGL without a GPU.
+  // A profile folder per call: a second Chromium on a busy profile hands its URL to the first
+  // and exits. SwiftShader gives headless Chromium WebGL without a GPU.
+  static int calls = 0;
   return kChromium.string() +
          " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader "
          "--use-angle=swiftshader --enable-logging=stderr --window-size=1500,900 "
          "--user-data-dir=/tmp/stillslam-chromium-" +
-         std::to_string(getpid()) + " " + extra + " " + test::quoted(url);
+         std::to_string(getpid()) + "-" + std::to_string(++calls) + " " + extra + " " +
+         test::quoted(url);
 }
 
 int body_number(const std::string& dom, const std::string& attribute) {
@@ -73,9 +76,9 @@ struct PageCheck {
 
 // Loads the page for `budget_ms` of real time and dumps its DOM; then takes a screenshot.
 PageCheck open_page(const std::string& url, int budget_ms, const std::filesystem::path& picture) {
-  const auto dom =
-      test::run_command(chromium("--timeout=" + std::to_string(budget_ms) + " --dump-dom", url) +
-                        " 2>/tmp/stillslam-chromium-" + std::to_string(getpid()) + ".log");
+  const auto dom = test::run_command(
+      chromium("--virtual-time-budget=" + std::to_string(budget_ms) + " --dump-dom", url) +
+      " 2>/tmp/stillslam-chromium-" + std::to_string(getpid()) + ".log");
   PageCheck check;
   check.dom = dom.output;
   check.log = test::read_text("/tmp/stillslam-chromium-" + std::to_string(getpid()) + ".log");
