@@ -21,6 +21,7 @@
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/semantics/object_detector.hpp"
 #include "stillslam/tracking/monocular_initializer_settings.hpp"
+#include "stillslam/viewer/viewer_settings.hpp"
 
 namespace stillslam {
 
@@ -124,6 +125,7 @@ struct Settings {
   LineSettings lines;         // Lines.*: line features (YPL-SLAM), off by default
   MonocularInitializerSettings monocular_initializer;  // Initializer.*: monocular runs
   DenseSettings dense;        // Dense.*: the dense map after the run, off by default
+  ViewerSettings viewer;      // Viewer.*: the browser viewer (run --viewer)
 
   std::filesystem::path source_file;  // empty when built from defaults
   // Primary names (see describe()) of the keys that the file or an override set; every other

@@ -56,6 +56,7 @@ class SlamSystem final : public RgbdTracker {
   [[nodiscard]] std::vector<KeyframeRecord> keyframe_records() const override;
   void shutdown() override;
   [[nodiscard]] std::map<std::string, double> counters() const override;
+  [[nodiscard]] std::optional<MapView> map_view() const override;
 
   [[nodiscard]] const Map& map() const;
   [[nodiscard]] int loops_closed() const;
