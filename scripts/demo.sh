@@ -55,4 +55,6 @@ if have_models; then last_run="$out/bench/combined-yolox_nano"; else last_run="$
 "$stillslam" report "$last_run" >/dev/null
 echo
 echo "demo: the table is $out/bench/bench.md; each run's trajectory, stats and report.html are in $out/bench/<job>/"
-echo "demo: open $last_run/report.html to see the rejected keypoints and the trajectory"
+echo "demo: open $last_run/report.html for the trajectory and the rejection statistics, or browse the run:"
+echo "  $stillslam view $last_run        (then open http://127.0.0.1:8765)"
+echo "  $stillslam run --dataset $sequence --out $out/live --set Semantics.model=depth_segments --viewer   (live)"
