@@ -38,6 +38,7 @@ add_library(stillslam_parsers STATIC
   ${src}/semantics/sha256.cpp
   ${src}/features/scale_pyramid.cpp
   ${src}/features/feature_grid.cpp
+  ${src}/features/orb_matcher.cpp
   ${src}/geometry/plucker_line.cpp
   ${src}/map/frame.cpp
   ${src}/map/keyframe.cpp

@@ -1,6 +1,7 @@
 stillslam_add_test(features_tests unit
   adaptive_low_contrast_test.cpp
   adaptive_threshold_test.cpp
+  feature_grid_test.cpp
   feature_subset_test.cpp
   line_extractor_test.cpp
   line_matcher_test.cpp

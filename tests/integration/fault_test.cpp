@@ -9,9 +9,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 #include <string>
 #include <thread>
 
+#include "stillslam/io/map_files.hpp"
 #include "stillslam/io/trajectory_io.hpp"
 #include "support/cli_run.hpp"
 #include "support/process.hpp"
@@ -74,6 +76,29 @@ TEST_F(Faults, SigintEndsTheRunAndWritesTheTrajectorySoFar) {
   EXPECT_GE(read_json(out / "metrics.json")["ate"]["pairs"].get<std::size_t>(), 1u);
 }
 
+// map.ply is for other programs: complete when it has as many vertex lines as its header says.
+void expect_complete_ply(const fs::path& file) {
+  std::istringstream text(read_text(file));
+  std::string line;
+  std::size_t vertices = 0;
+  bool header_ended = false;
+  ASSERT_TRUE(std::getline(text, line) && line == "ply") << file;
+  while (std::getline(text, line)) {
+    if (line.rfind("element vertex ", 0) == 0) {
+      vertices = std::stoul(line.substr(15));
+    } else if (line == "end_header") {
+      header_ended = true;
+      break;
+    }
+  }
+  ASSERT_TRUE(header_ended) << file;
+  std::size_t rows = 0;
+  while (std::getline(text, line)) {
+    rows += line.empty() ? 0 : 1;
+  }
+  EXPECT_EQ(rows, vertices) << file;
+}
+
 // Every file `run` writes, checked the way its reader reads it.
 void expect_absent_or_complete(const fs::path& out, std::size_t& complete_files) {
   if (!fs::exists(out)) {
@@ -87,6 +112,10 @@ void expect_absent_or_complete(const fs::path& out, std::size_t& complete_files)
       EXPECT_NO_THROW(EXPECT_TRUE(read_json(entry.path()).contains("summary"))) << entry.path();
     } else if (name == "metrics.json") {
       EXPECT_NO_THROW(EXPECT_TRUE(read_json(entry.path()).contains("ate"))) << entry.path();
+    } else if (name == MapFiles::json) {
+      EXPECT_NO_THROW((void)read_map_json(entry.path())) << entry.path();
+    } else if (name == MapFiles::ply) {
+      expect_complete_ply(entry.path());
     } else {
       // Only a temporary of an atomic write may be caught in the act (a dot file, never read).
       EXPECT_EQ(name[0], '.') << "unexpected file " << entry.path();

@@ -20,10 +20,13 @@ FeatureGrid::FeatureGrid(const ImageBounds& bounds, std::span<const cv::Point2f>
   cols_per_pixel_ = static_cast<float>(kCols) / width;
   rows_per_pixel_ = static_cast<float>(kRows) / height;
   for (std::size_t i = 0; i < points_.size(); ++i) {
-    const int col = static_cast<int>(std::floor((points_[i].x - bounds.min_x) * cols_per_pixel_));
-    const int row = static_cast<int>(std::floor((points_[i].y - bounds.min_y) * rows_per_pixel_));
-    if (col >= 0 && col < kCols && row >= 0 && row < kRows) {
-      cells_[static_cast<std::size_t>(row) * kCols + col].push_back(i);
+    // Compared as floats first: a point far outside (a corrupt map file's keypoint, say) would
+    // not fit in an int.
+    const float col = std::floor((points_[i].x - bounds.min_x) * cols_per_pixel_);
+    const float row = std::floor((points_[i].y - bounds.min_y) * rows_per_pixel_);
+    if (col >= 0.0F && col < static_cast<float>(kCols) && row >= 0.0F &&
+        row < static_cast<float>(kRows)) {
+      cells_[static_cast<std::size_t>(row) * kCols + static_cast<std::size_t>(col)].push_back(i);
     }
   }
 }
