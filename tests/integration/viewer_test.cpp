@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <regex>
 #include <thread>
 
 #include "support/cli_run.hpp"
@@ -23,12 +22,16 @@ constexpr int kMinFrameUpdates = 20;
 // Waits (polling the log; the run may be slow on a loaded machine) for "viewer: http://..." and
 // returns the URL, or "" when the process wrote none before ending.
 std::string wait_for_url(const std::filesystem::path& log, pid_t pid) {
-  const std::regex url(R"(viewer: (http://127\.0\.0\.1:[0-9]+/))");
+  // Plain searches, not <regex>: GCC 12 warns inside std::regex at -O1 with the sanitizers.
+  const std::string prefix = "viewer: http://127.0.0.1:";
   for (int attempt = 0; attempt < 1200; ++attempt) {
-    std::smatch match;
     const std::string text = test::read_text(log);
-    if (std::regex_search(text, match, url)) {
-      return match[1];
+    if (const auto start = text.find(prefix); start != std::string::npos) {
+      const auto port_start = start + prefix.size();
+      const auto port_end = text.find_first_not_of("0123456789", port_start);
+      if (port_end != std::string::npos && port_end > port_start && text[port_end] == '/') {
+        return text.substr(start + 8, port_end + 1 - (start + 8));  // from "http://"
+      }
     }
     if (waitpid(pid, nullptr, WNOHANG) == pid) {
       return "";
@@ -51,9 +54,17 @@ std::string chromium(const std::string& extra, const std::string& url) {
 }
 
 int body_number(const std::string& dom, const std::string& attribute) {
-  std::smatch match;
-  const std::regex pattern("data-" + attribute + "=\"([0-9]+)\"");
-  return std::regex_search(dom, match, pattern) ? std::stoi(match[1]) : -1;
+  const std::string key = "data-" + attribute + "=\"";
+  const auto start = dom.find(key);
+  if (start == std::string::npos) {
+    return -1;
+  }
+  const auto digits = start + key.size();
+  const auto end = dom.find_first_not_of("0123456789", digits);
+  if (end == std::string::npos || end == digits || dom[end] != '"') {
+    return -1;
+  }
+  return std::stoi(dom.substr(digits, end - digits));
 }
 
 // Console errors Chromium logged for the page (uncaught exceptions, console.error).

@@ -225,9 +225,15 @@ TEST_F(MapFile, FuzzSeedIsTheSyntheticMapInTheCurrentFormat) {
     std::filesystem::create_directories(seed.parent_path());
     save_map_file(seed, map_, fuzz_identity, 100);
   }
-  const DecodedMap decoded = load_map_file(seed, fuzz_identity, rig_, fuzz_vocabulary);
+  DecodedMap decoded = load_map_file(seed, fuzz_identity, rig_, fuzz_vocabulary);
   EXPECT_EQ(decoded.contents.keyframes.size(), map_.keyframe_count());
-  EXPECT_EQ(read_file_bytes(seed, "map file"), encode_map(map_, fuzz_identity, 100));
+  // The seed's own contents, encoded again, give its bytes back: it is in the current format.
+  // (Not compared with this build's synthetic map byte for byte: the map's floating-point values
+  // round differently in the optimised and the sanitizer builds.)
+  Map reloaded;
+  const std::uint64_t next_frame_id = decoded.next_frame_id;
+  reloaded.adopt(std::move(decoded.contents));
+  EXPECT_EQ(read_file_bytes(seed, "map file"), encode_map(reloaded, fuzz_identity, next_frame_id));
 }
 
 }  // namespace
