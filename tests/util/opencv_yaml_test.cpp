@@ -16,6 +16,10 @@ TEST(OpenCvYamlCheck, AcceptsDocumentMarkersAloneAndCommentRules) {
   EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", "%YAML:1.0\n--- \t\r\n--- # second\n"));
   EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", "#-------------\n a: ----x\n"));
   EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", ""));
+  EXPECT_NO_THROW(
+      check_yaml_for_opencv("a.yaml", "a: 1\n... # end\n\n# note\n%YAML:1.0\n---\nb: 2\n"));
+  EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", "a: 1\n...\n"));
+  EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", "a: ...\nb: x...\n"));
 }
 
 // The inputs fuzz/euroc_camera_fuzzer found: OpenCV 4.6's parser loops forever on them.
@@ -26,6 +30,18 @@ TEST(OpenCvYamlCheck, RefusesAValueOnADocumentMarkersLineNamingFileAndLine) {
   EXPECT_THAT([] { check_yaml_for_opencv("s.yaml", "%YAML:1.0\n--- - a\n--- -\n "); },
               ::testing::ThrowsMessage<Error>(
                   AllOf(HasSubstr("s.yaml"), HasSubstr("line 2"), HasSubstr("'--- - a'"))));
+}
+
+// Found by the CI run's short fuzz pass: after a "..." document end OpenCV skips three characters
+// and loops for ever on a '-' that does not start "---".
+TEST(OpenCvYamlCheck, RefusesContentAfterADocumentEndNamingFileAndLines) {
+  EXPECT_THAT([] { check_yaml_for_opencv("sensor.yaml", "a: 1\n...\n-x\n"); },
+              ::testing::ThrowsMessage<Error>(
+                  AllOf(HasSubstr("sensor.yaml"), HasSubstr("line 3"), HasSubstr("'-x'"),
+                        HasSubstr("document end marker '...' of line 2"))));
+  EXPECT_THAT([] { check_yaml_for_opencv("s.yaml", "a: 1\n  ...-x\n"); },
+              ::testing::ThrowsMessage<Error>(AllOf(HasSubstr("s.yaml"), HasSubstr("line 2"),
+                                                    HasSubstr("document end marker's line"))));
 }
 
 }  // namespace

@@ -5,24 +5,61 @@
 #include "stillslam/util/error.hpp"
 
 namespace stillslam {
+namespace {
+
+constexpr std::string_view kBlank = " \t\r";
+
+// True when `rest` holds nothing but blanks and perhaps a comment.
+bool blank_or_comment(std::string_view rest) {
+  const auto first = rest.find_first_not_of(kBlank);
+  return first == std::string_view::npos || rest[first] == '#';
+}
+
+std::string quoted_start(std::string_view line) {
+  return "'" + std::string(line.substr(0, 40)) + "'";
+}
+
+}  // namespace
 
 void check_yaml_for_opencv(const std::filesystem::path& file, std::string_view text) {
   std::size_t line = 0;
+  // Line of the last "..." document end marker while no "---" has followed it yet.
+  std::size_t open_document_end = 0;
   while (!text.empty()) {
     ++line;
     const auto end = text.find('\n');
     const std::string_view current = text.substr(0, end);
     text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
+    const auto indent = current.find_first_not_of(kBlank);
+    const std::string_view content =
+        indent == std::string_view::npos ? std::string_view() : current.substr(indent);
     // OpenCV takes any line starting with "---" as a document marker, "----" included.
-    if (!current.starts_with("---")) {
+    if (current.starts_with("---")) {
+      if (!blank_or_comment(current.substr(3))) {
+        throw Error(file, "line " + std::to_string(line) + ": " + quoted_start(current) +
+                              " puts a value on a YAML document marker's line; write '---' "
+                              "alone on its line");
+      }
+      open_document_end = 0;
       continue;
     }
-    const auto rest = current.find_first_not_of(" \t\r", 3);
-    if (rest != std::string_view::npos && current[rest] != '#') {
-      throw Error(file, "line " + std::to_string(line) + ": '" +
-                            std::string(current.substr(0, 40)) +
-                            "' puts a value on a YAML document marker's line; write '---' "
-                            "alone on its line");
+    // OpenCV takes "..." as a document end wherever a value could start, skips three characters
+    // and expects the next document's "---": anything else starting with '-' there keeps it
+    // looping for ever.
+    if (content.starts_with("...")) {
+      if (!blank_or_comment(content.substr(3))) {
+        throw Error(file, "line " + std::to_string(line) + ": " + quoted_start(content) +
+                              " puts a value on a YAML document end marker's line; write '...' "
+                              "alone on its line");
+      }
+      open_document_end = line;
+      continue;
+    }
+    if (open_document_end != 0 && !blank_or_comment(content) && !content.starts_with('%')) {
+      throw Error(file, "line " + std::to_string(line) + ": " + quoted_start(content) +
+                            " follows the YAML document end marker '...' of line " +
+                            std::to_string(open_document_end) +
+                            "; only a new document ('---') may come after it");
     }
   }
 }
