@@ -87,8 +87,11 @@ for target in "${targets[@]}"; do
   log="$build/logs/$target.log"
   mkdir -p "$(dirname "$log")"
   # -timeout: an input that takes 10 s is a hang; -rss_limit_mb: one that needs 2 GB is a bug.
+  # The YAML targets get a dictionary of the parser's markers and tags (fuzz/yaml.dict).
+  dictionary=()
+  [[ "$target" == settings || "$target" == euroc_camera ]] && dictionary=(-dict="$root/fuzz/yaml.dict")
   status=0
-  "$build/${target}_fuzzer" "$corpus" "$seeds/$target" "$root/fuzz/corpus/$target" \
+  "$build/${target}_fuzzer" "$corpus" "$seeds/$target" "$root/fuzz/corpus/$target" "${dictionary[@]}" \
     -max_total_time="$share" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$findings/" >"$log" 2>&1 || status=$?
   executions="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)"

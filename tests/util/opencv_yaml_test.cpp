@@ -44,5 +44,30 @@ TEST(OpenCvYamlCheck, RefusesContentAfterADocumentEndNamingFileAndLines) {
                                                     HasSubstr("document end marker's line"))));
 }
 
+// Found by scripts/fuzz.sh with a YAML dictionary: OpenCV's base64 reader loops for ever on
+// "[!!binary |[[...\x01..."; and its recursion per nesting level has no limit.
+TEST(OpenCvYamlCheck, RefusesBinaryDataAndDeepNesting) {
+  for (const char* text : {"a: !!binary |\n  AAAA\n", "[!!binary |[[[[\x01[#", "a: !^binary x\n",
+                           "a: !<tag:yaml.org,2002:binary> x\n"}) {
+    EXPECT_THAT([&] { check_yaml_for_opencv("sensor.yaml", text); },
+                ::testing::ThrowsMessage<Error>(AllOf(HasSubstr("sensor.yaml"), HasSubstr("line "),
+                                                      HasSubstr("binary (base64)"))))
+        << text;
+  }
+  EXPECT_THAT([] { check_yaml_for_opencv("s.yaml", "a: 1\nb: " + std::string(65, '[') + "\n"); },
+              ::testing::ThrowsMessage<Error>(AllOf(HasSubstr("s.yaml"), HasSubstr("line 2"),
+                                                    HasSubstr("nested more than 64"))));
+  // Depth counts what is still open: many flow sequences one after another are fine, and
+  // brackets inside quotes or comments do not count.
+  std::string flat = "a: [";
+  for (int i = 0; i < 200; ++i) {
+    flat += "[1], ";
+  }
+  flat += "[2]]\nb: '" + std::string(100, '[') + "' # " + std::string(100, '{') + "\n";
+  EXPECT_NO_THROW(check_yaml_for_opencv("s.yaml", flat));
+  EXPECT_NO_THROW(check_yaml_for_opencv(
+      "s.yaml", "m: !!opencv-matrix\n  rows: 1\n  cols: 1\n  dt: d\n  data: [1.0]\n"));
+}
+
 }  // namespace
 }  // namespace stillslam

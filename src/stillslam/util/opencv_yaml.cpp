@@ -19,12 +19,40 @@ std::string quoted_start(std::string_view line) {
   return "'" + std::string(line.substr(0, 40)) + "'";
 }
 
+// OpenCV's parser recurses once per nesting level, with no limit: far deeper than any settings
+// file, far below a stack overflow.
+constexpr int kMaxFlowDepth = 64;
+
+// Flow collections opened on `line` and still open, outside quotes and comments; OpenCV's quoted
+// strings do not span lines, so a line-by-line count follows its parser.
+int flow_depth_after(std::string_view line, int depth) {
+  char quote = 0;
+  for (const char c : line) {
+    if (quote != 0) {
+      quote = c == quote ? 0 : quote;
+    } else if (c == '\'' || c == '"') {
+      quote = c;
+    } else if (c == '#') {
+      break;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+    if (depth > kMaxFlowDepth) {
+      return depth;
+    }
+  }
+  return depth;
+}
+
 }  // namespace
 
 void check_yaml_for_opencv(const std::filesystem::path& file, std::string_view text) {
   std::size_t line = 0;
   // Line of the last "..." document end marker while no "---" has followed it yet.
   std::size_t open_document_end = 0;
+  int flow_depth = 0;
   while (!text.empty()) {
     ++line;
     const auto end = text.find('\n');
@@ -33,6 +61,20 @@ void check_yaml_for_opencv(const std::filesystem::path& file, std::string_view t
     const auto indent = current.find_first_not_of(kBlank);
     const std::string_view content =
         indent == std::string_view::npos ? std::string_view() : current.substr(indent);
+    // OpenCV's base64 reader (the binary tag, in any of the spellings its parser accepts) loops
+    // for ever on some payloads; settings and calibration files hold numbers and words only.
+    for (const std::string_view tag : {"!!binary", "!^binary", "2002:binary>"}) {
+      if (current.find(tag) != std::string_view::npos) {
+        throw Error(file, "line " + std::to_string(line) + ": " + quoted_start(content) +
+                              " uses the YAML binary (base64) type, which settings and "
+                              "calibration files do not support");
+      }
+    }
+    flow_depth = flow_depth_after(current, flow_depth);
+    if (flow_depth > kMaxFlowDepth) {
+      throw Error(file, "line " + std::to_string(line) + ": collections nested more than " +
+                            std::to_string(kMaxFlowDepth) + " deep");
+    }
     // OpenCV takes any line starting with "---" as a document marker, "----" included.
     if (current.starts_with("---")) {
       if (!blank_or_comment(current.substr(3))) {
