@@ -235,12 +235,12 @@ TEST(EurocDatasetErrors, MissingFiles) {
   }
 }
 
-// Found by fuzz/euroc_camera_fuzzer: on this input OpenCV's YAML parser throws
+// Found by fuzz/euroc_camera_fuzzer (first as " c:4\n :"): on this input OpenCV's YAML parser throws
 // std::length_error, not cv::Exception, which used to escape read_euroc_camera().
 TEST(EurocCameraYamlErrors, InputThatMakesOpenCvThrowLengthErrorIsAnError) {
   test::TempDir dir;
   const auto yaml = dir / "sensor.yaml";
-  test::write_file(yaml, " c:4\n :");
+  test::write_file(yaml, "a:\n c:4\n :");
   expect_error([&] { (void)read_euroc_camera(yaml); }, {"sensor.yaml", "cannot be parsed as YAML"});
 }
 

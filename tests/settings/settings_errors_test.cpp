@@ -181,7 +181,7 @@ TEST(SettingsFileErrors, InputsOpenCvMishandlesAreErrorsNamingTheFile) {
     std::string text;
     std::string problem;
   };
-  for (const Case& c : {Case{"length_error", "%YAML:1.0\n c:4\n :", "cannot be parsed"},
+  for (const Case& c : {Case{"length_error", "%YAML:1.0\na:\n c:4\n :", "cannot be parsed"},
                         Case{"marker", "%YAML:1.0\n--- - a\n--- -\n ", "line 2: '--- - a'"}}) {
     test::TempDir dir;
     const auto file = write_text(dir, c.name + ".yaml", c.text);

@@ -14,7 +14,7 @@ using ::testing::HasSubstr;
 TEST(OpenCvYamlCheck, AcceptsDocumentMarkersAloneAndCommentRules) {
   EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", "%YAML:1.0\n---\nCamera.fx: 500\n"));
   EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", "%YAML:1.0\n--- \t\r\n--- # second\n"));
-  EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", "#-------------\n a: ----x\n"));
+  EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", "#-------------\na: ----x\n"));
   EXPECT_NO_THROW(check_yaml_for_opencv("a.yaml", ""));
   EXPECT_NO_THROW(
       check_yaml_for_opencv("a.yaml", "a: 1\n... # end\n\n# note\n%YAML:1.0\n---\nb: 2\n"));
@@ -55,8 +55,8 @@ TEST(OpenCvYamlCheck, RefusesBinaryDataAndDeepNesting) {
         << text;
   }
   EXPECT_THAT([] { check_yaml_for_opencv("s.yaml", "a: 1\nb: " + std::string(65, '[') + "\n"); },
-              ::testing::ThrowsMessage<Error>(AllOf(HasSubstr("s.yaml"), HasSubstr("line 2"),
-                                                    HasSubstr("nested more than 64"))));
+              ::testing::ThrowsMessage<Error>(
+                  AllOf(HasSubstr("s.yaml"), HasSubstr("line 2"), HasSubstr("more than 64 deep"))));
   // Depth counts what is still open: many flow sequences one after another are fine, and
   // brackets inside quotes or comments do not count.
   std::string flat = "a: [";
@@ -67,6 +67,20 @@ TEST(OpenCvYamlCheck, RefusesBinaryDataAndDeepNesting) {
   EXPECT_NO_THROW(check_yaml_for_opencv("s.yaml", flat));
   EXPECT_NO_THROW(check_yaml_for_opencv(
       "s.yaml", "m: !!opencv-matrix\n  rows: 1\n  cols: 1\n  dt: d\n  data: [1.0]\n"));
+}
+
+// Found by scripts/fuzz.sh: a document whose first line is indented ends at the next line with
+// less indentation, where OpenCV skips three characters and loops for ever on the '-' it finds.
+TEST(OpenCvYamlCheck, RefusesADocumentThatDoesNotStartAtColumnZero) {
+  for (const char* text : {" s:]\naS\n-", "%YAML:1.0\n  a: 1\n", "a: 1\n---\n s: 2\nab\n-",
+                           "[1, 2]\n", "{a: 1}\nab-x\n"}) {
+    EXPECT_THAT([&] { check_yaml_for_opencv("sensor.yaml", text); },
+                ::testing::ThrowsMessage<Error>(
+                    AllOf(HasSubstr("sensor.yaml"), HasSubstr("starts a YAML document"))))
+        << text;
+  }
+  EXPECT_NO_THROW(check_yaml_for_opencv(
+      "s.yaml", "%YAML:1.0\n# comment\n\nT_BS:\n  cols: 4\n  data: [1, 2,\n    3]\n- x\n"));
 }
 
 }  // namespace

@@ -49,9 +49,15 @@ int flow_depth_after(std::string_view line, int depth) {
 }  // namespace
 
 void check_yaml_for_opencv(const std::filesystem::path& file, std::string_view text) {
+  // Where OpenCV's document loop stands: before a document's first line, inside it, or after its
+  // "..." end marker (line `document_end`).
+  enum class Place {
+    before_document,
+    in_document,
+    after_document_end
+  } place = Place::before_document;
+  std::size_t document_end = 0;
   std::size_t line = 0;
-  // Line of the last "..." document end marker while no "---" has followed it yet.
-  std::size_t open_document_end = 0;
   int flow_depth = 0;
   while (!text.empty()) {
     ++line;
@@ -61,47 +67,59 @@ void check_yaml_for_opencv(const std::filesystem::path& file, std::string_view t
     const auto indent = current.find_first_not_of(kBlank);
     const std::string_view content =
         indent == std::string_view::npos ? std::string_view() : current.substr(indent);
+    const auto refuse = [&](std::string_view why) {
+      throw Error(file, "line " + std::to_string(line) + ": " + quoted_start(content) + " " +
+                            std::string(why));
+    };
     // OpenCV's base64 reader (the binary tag, in any of the spellings its parser accepts) loops
     // for ever on some payloads; settings and calibration files hold numbers and words only.
     for (const std::string_view tag : {"!!binary", "!^binary", "2002:binary>"}) {
       if (current.find(tag) != std::string_view::npos) {
-        throw Error(file, "line " + std::to_string(line) + ": " + quoted_start(content) +
-                              " uses the YAML binary (base64) type, which settings and "
-                              "calibration files do not support");
+        refuse(
+            "uses the YAML binary (base64) type, which settings and calibration files do not "
+            "support");
       }
     }
     flow_depth = flow_depth_after(current, flow_depth);
     if (flow_depth > kMaxFlowDepth) {
-      throw Error(file, "line " + std::to_string(line) + ": collections nested more than " +
-                            std::to_string(kMaxFlowDepth) + " deep");
+      refuse("nests collections more than " + std::to_string(kMaxFlowDepth) + " deep");
+    }
+    if (blank_or_comment(content)) {
+      continue;
     }
     // OpenCV takes any line starting with "---" as a document marker, "----" included.
     if (current.starts_with("---")) {
       if (!blank_or_comment(current.substr(3))) {
-        throw Error(file, "line " + std::to_string(line) + ": " + quoted_start(current) +
-                              " puts a value on a YAML document marker's line; write '---' "
-                              "alone on its line");
+        refuse("puts a value on a YAML document marker's line; write '---' alone on its line");
       }
-      open_document_end = 0;
+      place = Place::before_document;
       continue;
     }
-    // OpenCV takes "..." as a document end wherever a value could start, skips three characters
-    // and expects the next document's "---": anything else starting with '-' there keeps it
-    // looping for ever.
     if (content.starts_with("...")) {
       if (!blank_or_comment(content.substr(3))) {
-        throw Error(file, "line " + std::to_string(line) + ": " + quoted_start(content) +
-                              " puts a value on a YAML document end marker's line; write '...' "
-                              "alone on its line");
+        refuse("puts a value on a YAML document end marker's line; write '...' alone on its line");
       }
-      open_document_end = line;
+      place = Place::after_document_end;
+      document_end = line;
       continue;
     }
-    if (open_document_end != 0 && !blank_or_comment(content) && !content.starts_with('%')) {
-      throw Error(file, "line " + std::to_string(line) + ": " + quoted_start(content) +
-                            " follows the YAML document end marker '...' of line " +
-                            std::to_string(open_document_end) +
-                            "; only a new document ('---') may come after it");
+    if (content.starts_with('%') && place != Place::in_document) {
+      continue;  // a directive (%YAML:1.0)
+    }
+    // Once a document has ended, OpenCV skips three characters and expects the next "---"; a '-'
+    // there that does not start one keeps it looping for ever. A block collection that starts
+    // at column 0 ends only at "..." or the end of the text, so after it only "---" can come.
+    if (place == Place::after_document_end) {
+      refuse("follows the YAML document end marker '...' of line " + std::to_string(document_end) +
+             "; only a new document ('---') may come after it");
+    }
+    if (place == Place::before_document) {
+      if (indent != 0 || content.starts_with('[') || content.starts_with('{')) {
+        refuse(
+            "starts a YAML document; a settings or calibration file starts each document with "
+            "a key at column 0 (a block mapping)");
+      }
+      place = Place::in_document;
     }
   }
 }
