@@ -235,8 +235,8 @@ TEST(EurocDatasetErrors, MissingFiles) {
   }
 }
 
-// Found by fuzz/euroc_camera_fuzzer (first as " c:4\n :"): on this input OpenCV's YAML parser throws
-// std::length_error, not cv::Exception, which used to escape read_euroc_camera().
+// Found by fuzz/euroc_camera_fuzzer (first as " c:4\n :"): on this input OpenCV's YAML parser
+// throws std::length_error, not cv::Exception, which used to escape read_euroc_camera().
 TEST(EurocCameraYamlErrors, InputThatMakesOpenCvThrowLengthErrorIsAnError) {
   test::TempDir dir;
   const auto yaml = dir / "sensor.yaml";
