@@ -60,7 +60,7 @@ void BM_EnhanceSharpFrame(benchmark::State& state) {
   const cv::Mat frame = bench_frame(state);
   DeblurSettings settings;
   settings.enabled = true;
-  const MotionDeblurrer deblurrer(kCamera, settings);
+  MotionDeblurrer deblurrer(kCamera, settings);
   const cv::Mat depth(480, 640, CV_32F, cv::Scalar(2.0F));
   int enhanced = 0;
   for (auto _ : state) {
@@ -88,7 +88,7 @@ void BM_EnhanceBlurredFrame(benchmark::State& state) {
       motion_blur_kernel(kCamera, {320.0, 240.0}, 2.0, velocity, settings.exposure_ms * 1e-3,
                          settings.kernel_samples, settings.max_kernel_px);
   const cv::Mat blurred = apply_psf(frame, kernel.psf);
-  const MotionDeblurrer deblurrer(kCamera, settings);
+  MotionDeblurrer deblurrer(kCamera, settings);
   const cv::Mat depth(480, 640, CV_32F, cv::Scalar(2.0F));
   int enhanced = 0;
   for (auto _ : state) {

@@ -1,2 +1,3 @@
 target_sources(stillslam PRIVATE blur_measure.cpp motion_blur_kernel.cpp wiener_deconvolution.cpp
-                                 motion_deblur.cpp)
+                                 motion_deblur.cpp frame_enhancer.cpp learned_deblur.cpp
+                                 onnx_image_model.cpp)

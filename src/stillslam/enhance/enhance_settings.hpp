@@ -4,7 +4,46 @@
 // by the camera's own predicted motion: a blur kernel per tile from the constant-velocity model,
 // the exposure time and the depth, then Wiener deconvolution. Only frames that are blurred and
 // moving are touched; the defaults' reasons are beside them.
+#include <filesystem>
+#include <optional>
+#include <string_view>
+
 namespace stillslam {
+
+// How frames are deblurred: by the predicted camera motion (no weights needed), or by a learned
+// image-to-image model the user has (e.g. a DeblurGAN-v2 export) run by OpenCV dnn.
+enum class DeblurMethod { motion, onnx };
+
+[[nodiscard]] inline std::string_view to_string(DeblurMethod method) {
+  return method == DeblurMethod::onnx ? "onnx" : "motion";
+}
+
+[[nodiscard]] inline std::optional<DeblurMethod> deblur_method_from_string(std::string_view name) {
+  if (name == "motion") {
+    return DeblurMethod::motion;
+  }
+  if (name == "onnx") {
+    return DeblurMethod::onnx;
+  }
+  return std::nullopt;
+}
+
+// Enhance.model*: a learned deblurring model, ONNX, one image in, one image of the same size out
+// (NCHW, 3 channels). The defaults are DeblurGAN-v2's: RGB input scaled to [-1, 1]
+// (pixel / 127.5 - 1) and output in the same range, sizes multiples of 32.
+struct LearnedDeblurSettings {
+  std::filesystem::path model;       // Enhance.model: the .onnx file
+  bool rgb = true;                   // Enhance.modelRgb: 1 = RGB channel order in, 0 = BGR
+  double input_scale = 1.0 / 127.5;  // Enhance.modelInputScale: input = pixel * scale + offset
+  double input_offset = -1.0;        // Enhance.modelInputOffset; output is mapped back the same way
+  // Enhance.modelTile: images are run in tiles of at most this many pixels a side (0 = whole),
+  // which bounds memory and time for large images; each tile reaches modelTileOverlap pixels
+  // into its neighbours, and only its core is kept, so a convolutional model whose receptive
+  // field fits the overlap gives the same pixels as a whole-image run.
+  int tile_px = 256;
+  int tile_overlap_px = 32;  // Enhance.modelTileOverlap
+  int size_multiple = 32;    // Enhance.modelSizeMultiple: inputs padded (mirrored) to this
+};
 
 struct BlurMeasureSettings {
   // Crete-Roffet et al. (2007), "The blur effect": the re-blurring low-pass filter's length.
@@ -14,6 +53,7 @@ struct BlurMeasureSettings {
 
 struct DeblurSettings {
   bool enabled = false;  // Enhance.enabled: off until measured on the user's camera
+  DeblurMethod method = DeblurMethod::motion;  // Enhance.method: motion or onnx
   // Enhance.blurThreshold: a frame is deblurred only when its blur measure (0 sharp ... 1 flat)
   // reaches this and its predicted kernel is long enough (below).
   double blur_threshold = 0.45;
@@ -39,6 +79,7 @@ struct DeblurSettings {
   // Samples of the camera path across the exposure when drawing a kernel.
   int kernel_samples = 32;
   BlurMeasureSettings blur_measure;
+  LearnedDeblurSettings learned;
 };
 
 }  // namespace stillslam

@@ -66,7 +66,7 @@ MotionDeblurrer::MotionDeblurrer(const PinholeCamera& camera, const DeblurSettin
     : camera_(camera), settings_(settings) {}
 
 DeblurOutcome MotionDeblurrer::enhance(const cv::Mat& image, const cv::Mat& depth_m,
-                                       const std::optional<Vector6d>& velocity) const {
+                                       const std::optional<Vector6d>& velocity) {
   if (image.type() != CV_8UC3 && image.type() != CV_8UC1) {
     throw std::invalid_argument("MotionDeblurrer: the image must be 8-bit BGR or grey");
   }

@@ -14,6 +14,43 @@ std::vector<SettingKey> enhance_setting_keys() {
       "1 = deblur frames that are blurred while the camera moves, by the predicted motion; "
       "0 = off (default). The blur measure is in stats.json either way",
       [](auto& s) -> auto& { return s.enhance.enabled; }));
+  keys.push_back(choice_key(
+      "Enhance.method",
+      "motion = deconvolution by the predicted camera motion (default, no weights needed); "
+      "onnx = a learned image-to-image model (Enhance.model)",
+      "motion or onnx", [](auto& s) -> auto& { return s.enhance.method; },
+      [](const std::string& name) { return deblur_method_from_string(name); }));
+  keys.push_back(
+      {"Enhance.model",
+       {},
+       "Enhance.method=onnx: the image-to-image model, an .onnx file (one NCHW "
+       "3-channel image in, one of the same shape out; e.g. a DeblurGAN-v2 export)",
+       false,
+       [](Settings& s, const SettingValue& v) { s.enhance.learned.model = v.as_string(); },
+       [](const Settings& s) { return s.enhance.learned.model.string(); }});
+  keys.push_back(flag_key(
+      "Enhance.modelRgb", "1 = the model takes RGB channel order (default), 0 = BGR",
+      [](auto& s) -> auto& { return s.enhance.learned.rgb; }));
+  keys.push_back(real_key(
+      "Enhance.modelInputScale", {},
+      "the model's input is pixel * scale + offset (and its output is mapped back the same "
+      "way), > 0; default 1/127.5 (DeblurGAN-v2: [-1, 1])",
+      kPositive, [](auto& s) -> auto& { return s.enhance.learned.input_scale; }));
+  keys.push_back(real_key(
+      "Enhance.modelInputOffset", {}, "see Enhance.modelInputScale; default -1", kAnyReal,
+      [](auto& s) -> auto& { return s.enhance.learned.input_offset; }));
+  keys.push_back(int_key(
+      "Enhance.modelTile",
+      "the model runs on tiles of at most this many pixels a side, >= 0 (0 = the whole image)",
+      kNonNegative, [](auto& s) -> auto& { return s.enhance.learned.tile_px; }));
+  keys.push_back(int_key(
+      "Enhance.modelTileOverlap",
+      "pixels each tile reaches into its neighbours (only its core is kept), >= 0", kNonNegative,
+      [](auto& s) -> auto& { return s.enhance.learned.tile_overlap_px; }));
+  keys.push_back(int_key(
+      "Enhance.modelSizeMultiple",
+      "inputs are padded by mirroring to a multiple of this, >= 1 (DeblurGAN-v2: 32)", kAtLeastOne,
+      [](auto& s) -> auto& { return s.enhance.learned.size_multiple; }));
   keys.push_back(real_key(
       "Enhance.blurThreshold", {},
       "frames whose blur measure (0 sharp .. 1 flat) reaches this are "

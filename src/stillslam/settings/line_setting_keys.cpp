@@ -9,25 +9,6 @@ namespace {
 
 using namespace setting_keys;  // NOLINT(google-build-using-namespace): the table's vocabulary
 
-// A key naming one of an enum's values; `parse` returns nullopt for an unknown name.
-template <typename Field, typename Parse>
-SettingKey choice_key(std::string name, std::string help, std::string choices, Field field,
-                      Parse parse) {
-  return {std::move(name),
-          {},
-          std::move(help),
-          false,
-          [field, parse, choices](Settings& s, const SettingValue& v) {
-            const std::string text = v.as_string();
-            const auto value = parse(text);
-            if (!value) {
-              throw SettingValueProblem(fmt::format("must be {}, got '{}'", choices, text));
-            }
-            field(s) = *value;
-          },
-          [field](const Settings& s) { return std::string(to_string(field(s))); }};
-}
-
 }  // namespace
 
 std::vector<SettingKey> line_setting_keys() {

@@ -91,6 +91,26 @@ SettingKey flag_key(std::string name, std::string help, Field field) {
           [field](const Settings& s) { return std::string(field(s) ? "1" : "0"); }};
 }
 
+// A key naming one of an enum's values; `parse` returns nullopt for an unknown name and
+// to_string(value) gives the name back.
+template <typename Field, typename Parse>
+SettingKey choice_key(std::string name, std::string help, std::string choices, Field field,
+                      Parse parse) {
+  return {std::move(name),
+          {},
+          std::move(help),
+          false,
+          [field, parse, choices](Settings& s, const SettingValue& v) {
+            const std::string text = v.as_string();
+            const auto value = parse(text);
+            if (!value) {
+              throw SettingValueProblem(fmt::format("must be {}, got '{}'", choices, text));
+            }
+            field(s) = *value;
+          },
+          [field](const Settings& s) { return std::string(to_string(field(s))); }};
+}
+
 inline constexpr Rule<double> kUnitInterval{[](double x) { return x >= 0.0 && x <= 1.0; },
                                             "must be in [0, 1]"};
 

@@ -3,7 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <opencv2/imgproc.hpp>
 
-#include "stillslam/enhance/motion_deblur.hpp"
+#include "stillslam/enhance/frame_enhancer.hpp"
 #include "stillslam/loop/loop_closer.hpp"
 #include "stillslam/mapping/global_bundle_adjustment.hpp"
 #include "stillslam/mapping/local_mapper.hpp"
@@ -56,7 +56,7 @@ class SlamSystem::Impl {
         frame_builder_(rig, settings_.orb, settings_.tracking.depth, settings_.tracking.stereo,
                        settings_.tracking.lines),
         depth_registration_(make_depth_registration(*rig)),
-        deblurrer_(rig->camera, settings_.enhance),
+        enhancer_(make_frame_enhancer(rig->camera, settings_.enhance)),
         rejection_(settings_.rejection, rig->camera,
                    make_detection_provider(std::move(detector), settings_)),
         mapper_(map_, database_, settings_.mapping),
@@ -200,7 +200,7 @@ class SlamSystem::Impl {
   void enhance(RgbdFrame& image, TrackingResult& result) const {
     Stopwatch clock;
     const DeblurOutcome outcome =
-        deblurrer_.enhance(image.colour, image.depth, tracker_->predicted_velocity());
+        enhancer_->enhance(image.colour, image.depth, tracker_->predicted_velocity());
     if (outcome.enhanced) {
       image.colour = outcome.image;
       cv::Mat grey;
@@ -330,7 +330,7 @@ class SlamSystem::Impl {
   KeyframeDatabase database_;
   FrameBuilder frame_builder_;
   std::optional<DepthRegistration> depth_registration_;
-  MotionDeblurrer deblurrer_;
+  std::unique_ptr<FrameEnhancer> enhancer_;
   DynamicRejection rejection_;
   LocalMapper mapper_;
   LoopCloser loop_closer_;
