@@ -13,5 +13,6 @@ void add_vocab_command(CLI::App& app);
 void add_consistency_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_view_command(CLI::App& app);
+void add_blur_command(CLI::App& app);
 
 }  // namespace stillslam::cli

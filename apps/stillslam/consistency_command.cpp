@@ -12,6 +12,7 @@
 #include "dataset_settings.hpp"
 #include "stillslam/eval/frame_pair_matches.hpp"
 #include "stillslam/io/trajectory_io.hpp"
+#include "stillslam/system/run_dataset.hpp"
 #include "stillslam/system/tracker_factory.hpp"
 #include "stillslam/util/atomic_file.hpp"
 #include "stillslam/util/error.hpp"
@@ -52,9 +53,7 @@ void execute(const ConsistencyArguments& args) {
   const Settings& settings = loaded.settings;
   const RgbdDataset dataset =
       RgbdDataset::open_tum(args.dataset, settings.run.association_max_difference);
-  const RgbdImageExpectations expect{
-      settings.camera.camera.width(), settings.camera.camera.height(),
-      settings.depth.depth_map_factor, settings.camera.colour_order_rgb};
+  const RgbdImageExpectations expect = rgbd_image_expectations(settings);
   const auto rig = make_camera_rig(settings, SensorKind::rgbd);
 
   ConsistencyOptions ground_truth_options;

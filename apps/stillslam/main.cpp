@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   stillslam::cli::add_consistency_command(app);
   stillslam::cli::add_bench_command(app);
   stillslam::cli::add_view_command(app);
+  stillslam::cli::add_blur_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -52,6 +52,11 @@ void require_folder_gives(const std::filesystem::path& folder, SensorKind sensor
   }
 }
 
+RgbdImageExpectations rgbd_image_expectations(const Settings& settings) {
+  return {settings.camera.camera.width(), settings.camera.camera.height(),
+          settings.depth.depth_map_factor, settings.camera.colour_order_rgb};
+}
+
 std::unique_ptr<RunDataset> open_run_dataset(const std::filesystem::path& folder, SensorKind sensor,
                                              Settings& settings) {
   require_folder_gives(folder, sensor);
@@ -72,10 +77,8 @@ std::unique_ptr<RunDataset> open_run_dataset(const std::filesystem::path& folder
     opened->ground_truth = euroc.ground_truth();
   } else {
     opened->tum.emplace(RgbdDataset::open_tum(folder, settings.run.association_max_difference));
-    const RgbdImageExpectations expect{
-        settings.camera.camera.width(), settings.camera.camera.height(),
-        settings.depth.depth_map_factor, settings.camera.colour_order_rgb};
-    opened->frames = std::make_unique<TumFrameSequence>(*opened->tum, expect);
+    opened->frames =
+        std::make_unique<TumFrameSequence>(*opened->tum, rgbd_image_expectations(settings));
     opened->ground_truth = opened->tum->ground_truth();
   }
   if (sensor == SensorKind::monocular) {

@@ -40,6 +40,10 @@ struct RunDataset {
 // mav0/cam0, RGB-D from a EuRoC folder. Monocular reads either (the colour or cam0 images).
 void require_folder_gives(const std::filesystem::path& folder, SensorKind sensor);
 
+// What every colour and depth image of a TUM-layout folder must be, from the settings: the
+// camera's size, the depth factor and the colour order.
+[[nodiscard]] RgbdImageExpectations rgbd_image_expectations(const Settings& settings);
+
 // Opens `folder` for `sensor` (see require_folder_gives); for a EuRoC folder (stereo, or mono on
 // rectified cam0) also sets the settings' camera and bf to the rectified pair's. A monocular
 // run's frames carry no depth and no right image. Throws the readers' errors.
