@@ -41,5 +41,40 @@ TEST(EnhanceInTheRun, SharpFramesAreMeasuredAndLeftAlone) {
   EXPECT_EQ(read_text(dir / "on" / "trajectory.txt"), read_text(dir / "off" / "trajectory.txt"));
 }
 
+// `stillslam blur`: the blurred copy is a folder run reads, its frames blurred by the camera's
+// ground-truth motion (the synthetic room's camera moves between every pair of frames).
+TEST(BlurCommand, WritesABlurredCopyThatRunReads) {
+  const TempDir dir;
+  const auto room = dir / "room";
+  ASSERT_EQ(synth_static_room(room, 20, 5).exit_code, 0);
+  const auto blurred = dir / "blurred";
+  const auto made = run_command(cli() + " blur --dataset " + quoted(room.string()) + " --out " +
+                                quoted(blurred.string()) + " --exposure-ms 60");
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  const auto report = read_json(blurred / "blur.json");
+  EXPECT_EQ(report["frames"].get<int>(), 20);
+  EXPECT_GE(report["blurred"].get<int>(), 18);  // the first and last lack ground truth around them
+  const auto run = run_without_detector(blurred, dir / "run");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto sharp = run_without_detector(room, dir / "sharp");
+  ASSERT_EQ(sharp.exit_code, 0) << sharp.output;
+  // The blur measure sees it: every blurred frame measures blurrier than its sharp original.
+  const auto blurry = read_json(dir / "run" / "stats.json")["frames"];
+  const auto crisp = read_json(dir / "sharp" / "stats.json")["frames"];
+  ASSERT_EQ(blurry.size(), crisp.size());
+  int blurrier = 0;
+  for (std::size_t i = 0; i < blurry.size(); ++i) {
+    blurrier +=
+        blurry[i]["enhance"]["blur"].get<double>() > crisp[i]["enhance"]["blur"].get<double>();
+  }
+  EXPECT_GE(blurrier, report["blurred"].get<int>());
+
+  std::filesystem::remove(room / "groundtruth.txt");
+  const auto refused = run_command(cli() + " blur --dataset " + quoted(room.string()) + " --out " +
+                                   quoted((dir / "none").string()));
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.output.find("has no groundtruth.txt"), std::string::npos) << refused.output;
+}
+
 }  // namespace
 }  // namespace stillslam::test
