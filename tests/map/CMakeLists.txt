@@ -1,1 +1,1 @@
-stillslam_add_test(map_tests unit map_test.cpp map_line_test.cpp)
+stillslam_add_test(map_tests unit atlas_test.cpp map_test.cpp map_line_test.cpp)

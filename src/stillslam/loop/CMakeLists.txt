@@ -16,5 +16,5 @@ if(STILLSLAM_LOOP_HAS_MPOPCNT)
 endif()
 # Place recognition over keyframes and loop closing (the vocabulary's users).
 target_sources(stillslam PRIVATE keyframe_database.cpp loop_detector.cpp loop_verifier.cpp
-                                 loop_corrector.cpp loop_closer.cpp
+                                 loop_corrector.cpp loop_closer.cpp map_merger.cpp
                                  background_global_adjustment.cpp)

@@ -2,8 +2,9 @@
 
 namespace stillslam {
 
-LoopCloser::LoopCloser(Map& map, KeyframeDatabase& database, LoopSettings settings)
+LoopCloser::LoopCloser(Map& map, Atlas& atlas, KeyframeDatabase& database, LoopSettings settings)
     : map_(map),
+      atlas_(atlas),
       database_(database),
       settings_(std::move(settings)),
       detector_(settings_),
@@ -40,7 +41,7 @@ LoopReport LoopCloser::process(KeyFrame& keyframe) {
   apply_background_result();
   if (!settings_.enabled || keyframe.is_bad() ||
       map_.keyframe_count() <= static_cast<std::size_t>(settings_.min_keyframes_between_loops) ||
-      (loops_closed_ > 0 &&
+      (loops_closed_ + maps_merged_ > 0 &&
        keyframe.id() < last_loop_keyframe_ +
                            static_cast<std::uint64_t>(settings_.min_keyframes_between_loops))) {
     return report;
@@ -65,7 +66,13 @@ LoopReport LoopCloser::process(KeyFrame& keyframe) {
   if (!loop) {
     return report;
   }
-  report.correction = correct_loop(map_, keyframe, *loop, settings_);
+  const bool links_maps = !atlas_.same_map(keyframe, *loop->candidate);
+  if (links_maps) {
+    report.merge = merge_maps(map_, atlas_, keyframe, *loop, settings_);
+    report.correction = report.merge->correction;
+  } else {
+    report.correction = correct_loop(map_, keyframe, *loop, settings_);
+  }
   if (settings_.global_bundle_adjustment) {
     if (background_ != nullptr) {
       background_->request();
@@ -79,7 +86,7 @@ LoopReport LoopCloser::process(KeyFrame& keyframe) {
   report.closed = true;
   report.loop_keyframe = loop->candidate->id();
   last_loop_keyframe_ = keyframe.id();
-  ++loops_closed_;
+  ++(links_maps ? maps_merged_ : loops_closed_);
   return report;
 }
 

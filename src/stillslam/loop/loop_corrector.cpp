@@ -82,7 +82,8 @@ PoseGraphProblem essential_graph(const std::vector<KeyFrame*>& keyframes,
   std::vector<SE3> before(keyframes.size());
   for (KeyFrame* keyframe : keyframes) {
     node_of[keyframe] = problem.nodes.size();
-    problem.nodes.push_back({keyframe->pose_inverse(), keyframe == &fixed || keyframe->id() == 0});
+    problem.nodes.push_back(
+        {keyframe->pose_inverse(), keyframe == &fixed || keyframe->anchors_map()});
     const auto it = original.find(keyframe);
     before[node_of[keyframe]] =
         it != original.end() ? it->second.inverse() : keyframe->pose_inverse();

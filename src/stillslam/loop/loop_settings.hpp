@@ -21,6 +21,9 @@ struct LoopSettings {
   // deterministic mode runs it in step (false).
   bool background_global_ba = false;
   BundleAdjustmentOptions global_ba{.first_pass_iterations = 10, .second_pass = false};
+  // Merging two maps (loop/map_merger.hpp): the welding BA around the link, local mapping's
+  // local BA passes (ORB-SLAM3 runs its welding BA with the same 5 + 10 iterations).
+  BundleAdjustmentOptions welding_ba;
 };
 
 }  // namespace stillslam

@@ -47,7 +47,8 @@ KeyFrame::KeyFrame(std::uint64_t id, const Frame& frame)
       rig_(frame.rig_ptr()),
       observations_(frame.observations()),
       landmarks_(frame.landmarks),
-      line_landmarks_(frame.line_landmarks) {
+      line_landmarks_(frame.line_landmarks),
+      anchors_map_(id == 0) {
   set_pose(*frame.pose());
 }
 
@@ -111,7 +112,7 @@ void KeyFrame::update_connections() {
   connections_ = std::move(kept);
   sort_connections();
 
-  if (!attached_to_tree_ && id_ != 0) {
+  if (!attached_to_tree_ && !anchors_map_) {
     // The strongest covisible at insertion becomes the parent in the spanning tree.
     change_parent(ordered_covisibles_.front());
     attached_to_tree_ = true;
@@ -180,7 +181,7 @@ void KeyFrame::restore_parent(KeyFrame* parent) {
 }
 
 void KeyFrame::set_bad() {
-  if (id_ == 0 || bad_) {
+  if (anchors_map_ || bad_) {
     return;  // the origin anchors the map
   }
   for (auto& [other, weight] : connections_) {

@@ -79,6 +79,12 @@ class KeyFrame {
   [[nodiscard]] const KeyframeSet& loop_edges() const { return loop_edges_; }
 
   // --- life cycle ----------------------------------------------------------------------------
+  // A map's first keyframe anchors it: it fixes the gauge in bundle adjustment and the pose
+  // graph, joins no spanning tree and is never culled. The first keyframe ever (id 0) does so
+  // from the start; the first of a map a later session started (map/atlas.hpp) is marked when
+  // it is made and released when its map is merged into another.
+  [[nodiscard]] bool anchors_map() const { return anchors_map_; }
+  void set_anchors_map(bool anchors) { anchors_map_ = anchors; }
   [[nodiscard]] bool is_bad() const { return bad_; }
   // Removes the keyframe from the graph: its landmarks forget it, its children are re-parented
   // to the covisible keyframe linked most strongly to them (ORB-SLAM's SetBadFlag). Keyframes
@@ -117,6 +123,7 @@ class KeyFrame {
   KeyframeSet children_;
   KeyframeSet loop_edges_;
   SE3 pose_relative_to_parent_;
+  bool anchors_map_;
   bool bad_ = false;
 };
 

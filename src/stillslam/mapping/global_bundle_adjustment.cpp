@@ -20,7 +20,7 @@ WholeMapProblem whole_map_problem(const Map& map) {
   std::unordered_map<const KeyFrame*, std::size_t> keyframe_index;
   for (KeyFrame* keyframe : whole.keyframes) {
     keyframe_index[keyframe] = problem.keyframes.size();
-    problem.keyframes.push_back({keyframe->id(), keyframe->pose(), keyframe->id() == 0});
+    problem.keyframes.push_back({keyframe->id(), keyframe->pose(), keyframe->anchors_map()});
   }
   for (std::size_t p = 0; p < whole.points.size(); ++p) {
     const MapPoint* point = whole.points[p];

@@ -47,7 +47,7 @@ std::vector<KeyFrame*> cull_redundant_keyframes(Map& map, KeyframeDatabase& data
                                                 const MappingSettings& settings) {
   std::vector<KeyFrame*> culled;
   for (KeyFrame* candidate : keyframe.covisibles()) {
-    if (candidate->id() == 0 || candidate->is_bad() || candidate->not_erase ||
+    if (candidate->anchors_map() || candidate->is_bad() || candidate->not_erase ||
         !candidate->loop_edges().empty()) {
       continue;
     }

@@ -29,7 +29,7 @@ Window build_window(KeyFrame& keyframe) {
   }
   for (KeyFrame* kf : local) {
     keyframe_index[kf] = window.problem.keyframes.size();
-    window.problem.keyframes.push_back({kf->id(), kf->pose(), kf->id() == 0});
+    window.problem.keyframes.push_back({kf->id(), kf->pose(), kf->anchors_map()});
     window.keyframes.push_back(kf);
     for (MapPoint* point : kf->landmarks()) {
       if (point != nullptr && !point->is_bad() && point->local_ba_for_keyframe != mark) {

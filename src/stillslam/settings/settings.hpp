@@ -107,6 +107,10 @@ struct RunSettings {
   // Tracking.maxFrameGap (s): consecutive frames further apart mean missing frames, and the
   // next one is relocalised instead of tracked from the last pose.
   double max_frame_gap_s = 1.0;
+  // Map.sessionRelocFrames: with --load-map and without --localize, a session that has not
+  // relocalised after this many frames starts a map of its own, merged into the loaded one when
+  // place recognition links them; 0 = keep trying to relocalise.
+  int session_reloc_frames = 10;
 };
 
 struct Settings {

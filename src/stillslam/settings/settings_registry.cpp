@@ -290,6 +290,12 @@ std::vector<SettingKey> make_keys() {
       "consecutive frames further apart than this (s) mean missing frames: the next one is "
       "relocalised instead of tracked from the last pose, > 0",
       kPositive, [](auto& s) -> auto& { return s.run.max_frame_gap_s; }));
+  keys.push_back(int_key(
+      "Map.sessionRelocFrames",
+      "with --load-map and without --localize: frames a session tries to relocalise into the "
+      "loaded map before it starts a map of its own, merged when a place recognition links "
+      "them; 0 = never start one",
+      kNonNegative, [](auto& s) -> auto& { return s.run.session_reloc_frames; }));
   keys.push_back(threshold_mode_key());
   keys.push_back(int_key(
       "Run.prefetchFrames", "frames decoded ahead on a background thread, 0 = decode inline",

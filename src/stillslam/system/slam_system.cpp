@@ -3,7 +3,10 @@
 #include <spdlog/spdlog.h>
 #include <opencv2/imgproc.hpp>
 
+#include <mutex>
+
 #include "stillslam/enhance/motion_deblur.hpp"
+#include "stillslam/geometry/so3.hpp"
 #include "stillslam/loop/loop_closer.hpp"
 #include "stillslam/mapping/global_bundle_adjustment.hpp"
 #include "stillslam/mapping/local_mapper.hpp"
@@ -60,11 +63,11 @@ class SlamSystem::Impl {
         rejection_(settings_.rejection, rig->camera,
                    make_detection_provider(std::move(detector), settings_)),
         mapper_(map_, database_, settings_.mapping),
-        loop_closer_(map_, database_, settings_.loop) {
+        loop_closer_(map_, atlas_, database_, settings_.loop) {
     // Loop closing follows local mapping on the same thread, so mapping is paused while a
     // loop is corrected (ORB-SLAM2 stops local mapping for that).
     KeyframeMappedCallback close_loops = [this](KeyFrame& keyframe, const MappingReport&) {
-      loop_closer_.process(keyframe);
+      record_merge(keyframe, loop_closer_.process(keyframe));
     };
     if (settings_.deterministic) {
       auto inline_mapping = std::make_unique<InlineMapping>(mapper_, close_loops);
@@ -86,6 +89,31 @@ class SlamSystem::Impl {
       load_map(persistence.load);
     }
     tracker_->set_localization_only(persistence.localize);
+    if (!persistence.load.empty() && !persistence.localize &&
+        persistence.session_reloc_frames > 0 && rig->has_depth()) {
+      tracker_->start_new_maps(atlas_, persistence.session_reloc_frames);
+    }
+  }
+
+  // A merge is rare and moves a whole map: a line in the log, and the first one in counters().
+  void record_merge(const KeyFrame& keyframe, const LoopReport& report) {
+    if (!report.merge) {
+      return;
+    }
+    const MapMergeReport& merge = *report.merge;
+    const Eigen::Vector3d t = merge.kept_from_absorbed.translation();
+    const Eigen::Quaterniond q(merge.kept_from_absorbed.rotation());
+    spdlog::info(
+        "map {} merged into map {} at keyframe {} (t = {:.6f}) with keyframe {}: {} keyframes, "
+        "{} points moved, {} fused; T_kept_absorbed t = [{:.6f} {:.6f} {:.6f}] q(xyzw) = "
+        "[{:.6f} {:.6f} {:.6f} {:.6f}], absorbed map's origin t = {:.6f}",
+        merge.absorbed, merge.kept, keyframe.id(), keyframe.timestamp(), report.loop_keyframe,
+        merge.moved_keyframes, merge.moved_points, merge.correction.fused, t.x(), t.y(), t.z(),
+        q.x(), q.y(), q.z(), q.w(), merge.absorbed_origin_timestamp);
+    const std::lock_guard lock(first_merge_mutex_);
+    if (!first_merge_) {
+      first_merge_ = FirstMerge{keyframe.timestamp(), merge};
+    }
   }
 
   // The whole file is decoded into new objects first (persistence/map_decoding.hpp); only then
@@ -230,6 +258,11 @@ class SlamSystem::Impl {
       final_ba_ms_ = clock.elapsed_ms();
     }
     if (!settings_.persistence.save.empty()) {
+      if (atlas_.map_count() > 1) {
+        spdlog::warn(
+            "{}: {} maps were never merged; the file holds them all, each in its own frame",
+            settings_.persistence.save.string(), atlas_.map_count());
+      }
       const auto lock = map_.read_lock();
       save_map_file(settings_.persistence.save, map_, map_identity(*rig_, *vocabulary_),
                     next_frame_id_);
@@ -311,6 +344,9 @@ class SlamSystem::Impl {
     if (!settings_.persistence.load.empty()) {
       totals["keyframes_loaded"] = static_cast<double>(loaded_keyframes_);
       totals["map_load_ms"] = map_load_ms_;
+      totals["maps"] = static_cast<double>(atlas_.map_count());
+      totals["maps_merged"] = static_cast<double>(loop_closer_.maps_merged());
+      add_first_merge(totals);
     }
     if (final_ba_) {
       totals["final_ba_ms"] = final_ba_ms_;
@@ -320,13 +356,34 @@ class SlamSystem::Impl {
     }
     return totals;
   }
+  // When and how the first merge moved the later session's map: the keyframe that linked the
+  // maps, the absorbed map's origin and T_kept_absorbed (translation, rotation vector), which
+  // ground truth can check.
+  void add_first_merge(std::map<std::string, double>& totals) const {
+    const std::lock_guard lock(first_merge_mutex_);
+    if (!first_merge_) {
+      return;
+    }
+    const SE3& transform = first_merge_->report.kept_from_absorbed;
+    const Eigen::Vector3d t = transform.translation();
+    const Eigen::Vector3d r = so3_log(transform.rotation());
+    totals["first_merge_timestamp"] = first_merge_->keyframe_timestamp;
+    totals["first_merge_origin_timestamp"] = first_merge_->report.absorbed_origin_timestamp;
+    for (int i = 0; i < 3; ++i) {
+      const std::string axis(1, static_cast<char>('x' + i));
+      totals["first_merge_translation_" + axis] = t[i];
+      totals["first_merge_rotation_" + axis] = r[i];
+    }
+  }
   int loops_closed() const { return loop_closer_.loops_closed(); }
+  std::size_t map_count() const { return atlas_.map_count(); }
 
  private:
   SlamSettings settings_;
   std::shared_ptr<const CameraRig> rig_;
   std::shared_ptr<const Vocabulary> vocabulary_;
   Map map_;
+  Atlas atlas_;  // which map of a multi-session run each keyframe of map_ belongs to
   KeyframeDatabase database_;
   FrameBuilder frame_builder_;
   std::optional<DepthRegistration> depth_registration_;
@@ -345,6 +402,12 @@ class SlamSystem::Impl {
   bool finished_ = false;                                  // shutdown() ran
   std::optional<GlobalBundleAdjustmentReport> final_ba_;
   double final_ba_ms_ = 0.0;
+  struct FirstMerge {
+    double keyframe_timestamp = 0.0;
+    MapMergeReport report;
+  };
+  mutable std::mutex first_merge_mutex_;  // set on the mapping thread, read by counters()
+  std::optional<FirstMerge> first_merge_;
 };
 
 SlamSystem::SlamSystem(std::shared_ptr<const CameraRig> rig,
@@ -388,6 +451,9 @@ const Map& SlamSystem::map() const {
 }
 int SlamSystem::loops_closed() const {
   return impl_->loops_closed();
+}
+std::size_t SlamSystem::map_count() const {
+  return impl_->map_count();
 }
 
 }  // namespace stillslam

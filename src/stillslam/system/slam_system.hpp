@@ -24,6 +24,11 @@ struct MapPersistence {
   std::filesystem::path load;
   std::filesystem::path save;
   bool localize = false;  // needs `load`: track against it without changing it
+  // Multi-session mapping (without `localize`): a session that has not relocalised into the
+  // loaded map after this many frames starts a map of its own, merged into the loaded one when
+  // place recognition links them (map/atlas.hpp, loop/map_merger.hpp); 0 = never (it keeps
+  // trying to relocalise). RGB-D and stereo only (a monocular map's scale would need Sim(3)).
+  int session_reloc_frames = 10;
 };
 
 struct SlamSettings {
@@ -60,6 +65,8 @@ class SlamSystem final : public RgbdTracker {
 
   [[nodiscard]] const Map& map() const;
   [[nodiscard]] int loops_closed() const;
+  // Separate maps: 1, or more while a later session's map is not merged (multi-session).
+  [[nodiscard]] std::size_t map_count() const;
 
  private:
   class Impl;

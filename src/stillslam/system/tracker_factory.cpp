@@ -74,6 +74,7 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       slam.rejection = rejection_settings(settings);
       slam.enhance = settings.enhance;
       slam.persistence = persistence;
+      slam.persistence.session_reloc_frames = settings.run.session_reloc_frames;
       // A keyframe at least once a second when mapping idles (ORB-SLAM2: max frames = fps).
       slam.tracking.keyframes.max_frames = static_cast<int>(std::lround(settings.camera.fps));
       slam.tracking.max_frame_gap_s = settings.run.max_frame_gap_s;

@@ -43,6 +43,7 @@ KeyframeInsertion insert_initial_keyframe(Map& map, Frame& frame) {
   KeyframeInsertion insertion;
   frame.clear_landmarks();
   insertion.keyframe = map.create_keyframe(frame);
+  insertion.keyframe->set_anchors_map(true);  // the first keyframe of a map (map/atlas.hpp)
   for (std::size_t i = 0; i < frame.size(); ++i) {
     if (frame.observations().has_depth(i)) {
       frame.landmarks[i] = create_landmark_from_depth(map, *insertion.keyframe, i);

@@ -13,7 +13,8 @@ struct KeyframeInsertion {
   int new_lines = 0;
 };
 
-// Every depth keypoint becomes a landmark (map initialisation); the frame must have a pose.
+// Every depth keypoint becomes a landmark (map initialisation: the keyframe anchors its map);
+// the frame must have a pose.
 // The caller holds the map's write lock.
 KeyframeInsertion insert_initial_keyframe(Map& map, Frame& frame);
 

@@ -197,6 +197,9 @@ bool Tracker::relocalise(Frame& frame, TrackingOutcome& outcome) {
     return false;
   }
   outcome.relocalised = true;
+  if (atlas_ != nullptr) {
+    atlas_->activate(atlas_->map_of(*result.keyframe), map_.next_keyframe_id());
+  }
   ++relocalisations_;
   last_relocalisation_frame_ = frame.id();
   reference_keyframe_ = result.keyframe;
@@ -238,9 +241,31 @@ void Tracker::maybe_insert_keyframe(Frame& frame, TrackingOutcome& outcome) {
   last_keyframe_frame_ = frame.id();
 }
 
+std::uint64_t Tracker::big_changes() const {
+  const auto lock = map_.read_lock();
+  return map_.big_changes();
+}
+
+void Tracker::start_new_map() {
+  {
+    const auto lock = map_.read_lock();
+    atlas_->start_map(map_.next_keyframe_id());
+  }
+  state_ = TrackingState::not_initialised;
+  last_frame_.reset();
+  velocity_.reset();
+  reference_keyframe_ = nullptr;
+  last_keyframe_ = nullptr;
+  lost_frames_ = 0;
+}
+
 TrackingOutcome Tracker::track(Frame frame) {
   TrackingOutcome outcome;
   bool ok = false;
+  if (atlas_ != nullptr && state_ == TrackingState::lost &&
+      lost_frames_ >= new_map_after_lost_frames_) {
+    start_new_map();
+  }
   if (state_ == TrackingState::ok && last_frame_ &&
       frame.timestamp() - last_frame_->timestamp() > settings_.max_frame_gap_s) {
     state_ = TrackingState::lost;  // frames are missing: relocalise (see max_frame_gap_s)
@@ -288,6 +313,7 @@ TrackingOutcome Tracker::track(Frame frame) {
   if (state_ != TrackingState::not_initialised || ok) {
     state_ = ok ? TrackingState::ok : TrackingState::lost;
   }
+  lost_frames_ = state_ == TrackingState::lost ? lost_frames_ + 1 : 0;
   if (ok) {
     // The motion model needs two consecutive tracked frames (not the frame before a loss).
     if (previous_tracked && last_frame_ && last_frame_->pose()) {
@@ -303,7 +329,14 @@ TrackingOutcome Tracker::track(Frame frame) {
     // The map's first keyframe made its lines rather than matching them.
     outcome.line_matches = outcome.new_keyframe ? 0 : static_cast<int>(frame.matched_lines());
     if (!outcome.new_keyframe && !localization_only_) {
+      const std::uint64_t changes_before = big_changes();
       maybe_insert_keyframe(frame, outcome);
+      if (outcome.new_keyframe != nullptr && big_changes() != changes_before) {
+        // A loop or a merge moved the frame's own keyframe (mapping runs in step in
+        // deterministic mode): the frame goes with it, or its pose stays where it was before.
+        const auto lock = map_.read_lock();
+        frame.set_pose(outcome.new_keyframe->pose());
+      }
     }
     settle_pose_checks(frame.landmarks, frame.outliers);
     settle_pose_checks(frame.line_landmarks, frame.line_outliers);

@@ -10,6 +10,7 @@
 #include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/loop/keyframe_database.hpp"
 #include "stillslam/loop/vocabulary.hpp"
+#include "stillslam/map/atlas.hpp"
 #include "stillslam/map/map.hpp"
 #include "stillslam/matching/landmark_matcher.hpp"
 #include "stillslam/matching/line_landmark_matcher.hpp"
@@ -66,6 +67,13 @@ class Tracker {
   // ORB-SLAM2's localization mode: track against the map, insert no keyframes (so local
   // mapping and loop closing never change it).
   void set_localization_only(bool localization_only) { localization_only_ = localization_only; }
+  // Multi-session mapping (ORB-SLAM3's Atlas): lost for `after_lost_frames` consecutive frames,
+  // tracking starts a new map in `atlas` (its own initialisation) instead of only trying to
+  // relocalise; relocalising into another map of the atlas makes that one active again.
+  void start_new_maps(Atlas& atlas, int after_lost_frames) {
+    atlas_ = &atlas;
+    new_map_after_lost_frames_ = after_lost_frames;
+  }
 
   [[nodiscard]] TrackingState state() const { return state_; }
   [[nodiscard]] int relocalisations() const { return relocalisations_; }
@@ -87,6 +95,8 @@ class Tracker {
   void add_temporary_depth_lines(Frame& last);
   void replace_fused_landmarks(Frame& frame) const;
   void maybe_insert_keyframe(Frame& frame, TrackingOutcome& outcome);
+  void start_new_map();
+  [[nodiscard]] std::uint64_t big_changes() const;
 
   Map& map_;
   KeyframeDatabase& database_;
@@ -110,6 +120,9 @@ class Tracker {
   std::uint64_t last_relocalisation_frame_ = 0;
   int relocalisations_ = 0;
   bool localization_only_ = false;
+  Atlas* atlas_ = nullptr;  // set by start_new_maps(): multi-session mapping
+  int new_map_after_lost_frames_ = 0;
+  int lost_frames_ = 0;  // consecutive
   // Depth points of the last frame that never became landmarks (ORB-SLAM2's "visual odometry"
   // points): owned here, valid for one frame.
   std::vector<std::unique_ptr<MapPoint>> temporary_points_;
