@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "dataset_settings.hpp"
 #include "stillslam/dense/dense_map_builder.hpp"
+#include "stillslam/report/frame_thumbnails.hpp"
 #include "stillslam/settings/settings.hpp"
 #include "stillslam/system/progress_display.hpp"
 #include "stillslam/system/run_dataset.hpp"
@@ -105,9 +106,11 @@ void execute(const RunArguments& args) {
     viewer.emplace(settings.viewer, *args.viewer, args.dataset.filename().string(),
                    dataset->ground_truth,
                    dataset->frames->size() > 0 ? dataset->frames->timestamp(0) : 0.0);
-    options.observer = &viewer->observer();
+    options.observers.push_back(&viewer->observer());
     std::cout << "viewer: " << viewer->url() << std::endl;  // flushed: scripts wait for it
   }
+  FrameThumbnails thumbnails(args.out, settings.report);  // report.html's strip
+  options.observers.push_back(&thumbnails);
 
   RunOutput output;
   {

@@ -13,8 +13,11 @@
 #include <string>
 #include <thread>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "stillslam/io/map_files.hpp"
 #include "stillslam/io/trajectory_io.hpp"
+#include "stillslam/report/frame_thumbnails.hpp"
 #include "support/cli_run.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
@@ -116,6 +119,14 @@ void expect_absent_or_complete(const fs::path& out, std::size_t& complete_files)
       EXPECT_NO_THROW((void)read_map_json(entry.path())) << entry.path();
     } else if (name == MapFiles::ply) {
       expect_complete_ply(entry.path());
+    } else if (name == ThumbnailFiles::index) {
+      EXPECT_NO_THROW(EXPECT_TRUE(read_json(entry.path()).contains("thumbnails"))) << entry.path();
+    } else if (name == ThumbnailFiles::folder) {
+      for (const auto& picture : fs::directory_iterator(entry.path())) {
+        if (picture.path().filename().string()[0] != '.') {
+          EXPECT_FALSE(cv::imread(picture.path().string()).empty()) << picture.path();
+        }
+      }
     } else {
       // Only a temporary of an atomic write may be caught in the act (a dot file, never read).
       EXPECT_EQ(name[0], '.') << "unexpected file " << entry.path();

@@ -11,12 +11,12 @@
 #include <thread>
 
 #include "support/cli_run.hpp"
+#include "support/headless_chromium.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stillslam {
 namespace {
 
-const std::filesystem::path kChromium = "/usr/bin/chromium";
 constexpr int kMinFrameUpdates = 20;
 
 // Waits (polling the log; the run may be slow on a loaded machine) for "viewer: http://..." and
@@ -41,68 +41,10 @@ std::string wait_for_url(const std::filesystem::path& log, pid_t pid) {
   return "";
 }
 
-std::string chromium(const std::string& extra, const std::string& url) {
-  // A profile folder per call: a second Chromium on a busy profile hands its URL to the first
-  // and exits. SwiftShader gives headless Chromium WebGL without a GPU.
-  static int calls = 0;
-  return kChromium.string() +
-         " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader "
-         "--use-angle=swiftshader --enable-logging=stderr --window-size=1500,900 "
-         "--user-data-dir=/tmp/stillslam-chromium-" +
-         std::to_string(getpid()) + "-" + std::to_string(++calls) + " " + extra + " " +
-         test::quoted(url);
-}
-
-int body_number(const std::string& dom, const std::string& attribute) {
-  const std::string key = "data-" + attribute + "=\"";
-  const auto start = dom.find(key);
-  if (start == std::string::npos) {
-    return -1;
-  }
-  const auto digits = start + key.size();
-  const auto end = dom.find_first_not_of("0123456789", digits);
-  if (end == std::string::npos || end == digits || dom[end] != '"') {
-    return -1;
-  }
-  return std::stoi(dom.substr(digits, end - digits));
-}
-
-// Console errors Chromium logged for the page (uncaught exceptions, console.error).
-std::vector<std::string> console_errors(const std::string& log) {
-  std::vector<std::string> errors;
-  std::istringstream lines(log);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.find("CONSOLE") != std::string::npos &&
-        (line.find("Uncaught") != std::string::npos || line.find("Error") != std::string::npos)) {
-      errors.push_back(line);
-    }
-  }
-  return errors;
-}
-
-struct PageCheck {
-  std::string dom;
-  std::string log;
-};
-
-// Loads the page for `budget_ms` of real time and dumps its DOM; then takes a screenshot.
-PageCheck open_page(const std::string& url, int budget_ms, const std::filesystem::path& picture) {
-  const auto dom = test::run_command(
-      chromium("--virtual-time-budget=" + std::to_string(budget_ms) + " --dump-dom", url) +
-      " 2>/tmp/stillslam-chromium-" + std::to_string(getpid()) + ".log");
-  PageCheck check;
-  check.dom = dom.output;
-  check.log = test::read_text("/tmp/stillslam-chromium-" + std::to_string(getpid()) + ".log");
-  std::filesystem::create_directories(picture.parent_path());
-  test::run_command(
-      chromium("--virtual-time-budget=4000 --screenshot=" + test::quoted(picture.string()), url));
-  return check;
-}
-
 class ViewerInBrowser : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    if (!std::filesystem::exists(kChromium)) {
+    if (!std::filesystem::exists(test::kChromium)) {
       return;
     }
     dir_ = new test::TempDir();
@@ -118,8 +60,8 @@ class ViewerInBrowser : public ::testing::Test {
     dir_ = nullptr;
   }
   void SetUp() override {
-    if (!std::filesystem::exists(kChromium)) {
-      GTEST_SKIP() << kChromium << " is missing (Debian's chromium; "
+    if (!std::filesystem::exists(test::kChromium)) {
+      GTEST_SKIP() << test::kChromium << " is missing (Debian's chromium; "
                    << "scripts/install_dependencies.sh installs it): no browser test";
     }
   }
@@ -136,8 +78,8 @@ test::TempDir* ViewerInBrowser::dir_ = nullptr;
 void expect_drawn_map_matches(const std::string& dom, const std::filesystem::path& run) {
   const auto map = test::read_json(run / "map.json");
   EXPECT_GT(map["landmarks"].size(), 0U);
-  EXPECT_EQ(body_number(dom, "drawn-landmarks"), static_cast<int>(map["landmarks"].size()));
-  EXPECT_EQ(body_number(dom, "drawn-keyframes"), static_cast<int>(map["keyframes"].size()));
+  EXPECT_EQ(test::body_number(dom, "drawn-landmarks"), static_cast<int>(map["landmarks"].size()));
+  EXPECT_EQ(test::body_number(dom, "drawn-keyframes"), static_cast<int>(map["keyframes"].size()));
 }
 
 TEST_F(ViewerInBrowser, LiveRunAndFinishedRun) {
@@ -155,25 +97,25 @@ TEST_F(ViewerInBrowser, LiveRunAndFinishedRun) {
   const std::string url = wait_for_url(log, pid);
   ASSERT_FALSE(url.empty()) << test::read_text(log);
   // Until the run is over and lingers: the page's last map is then the final one.
-  const PageCheck live = open_page(url, 45000, artefacts() / "viewer_live.png");
+  const test::PageCheck live = test::open_page(url, 45000, artefacts() / "viewer_live.png");
   const bool finished = test::read_text(log).find("shows the finished run") != std::string::npos;
   kill(pid, SIGTERM);
   const test::ProcessEnd end = test::wait_for(pid);
   EXPECT_EQ(end.exit_code, 0) << test::read_text(log);
   ASSERT_TRUE(finished) << "the run outlasted the page's 45 s: " << test::read_text(log);
 
-  EXPECT_EQ(body_number(live.dom, "errors"), 0) << live.dom;
-  EXPECT_TRUE(console_errors(live.log).empty()) << console_errors(live.log).front();
+  EXPECT_EQ(test::body_number(live.dom, "errors"), 0) << live.dom;
+  EXPECT_TRUE(test::console_errors(live.log).empty()) << test::console_errors(live.log).front();
   EXPECT_NE(live.dom.find("data-mode=\"live\""), std::string::npos);
   EXPECT_NE(live.dom.find("data-finished=\"true\""), std::string::npos);
-  EXPECT_GE(body_number(live.dom, "frame-updates"), kMinFrameUpdates);
-  EXPECT_GE(body_number(live.dom, "image-loads"), 1);
+  EXPECT_GE(test::body_number(live.dom, "frame-updates"), kMinFrameUpdates);
+  EXPECT_GE(test::body_number(live.dom, "image-loads"), 1);
   expect_drawn_map_matches(live.dom, run);
-  std::cout << "live page: " << body_number(live.dom, "frame-updates") << " frame updates, "
-            << body_number(live.dom, "image-loads") << " images, "
-            << body_number(live.dom, "map-updates") << " map updates, "
-            << body_number(live.dom, "drawn-landmarks") << " landmarks, "
-            << body_number(live.dom, "drawn-keyframes") << " keyframes drawn\n";
+  std::cout << "live page: " << test::body_number(live.dom, "frame-updates") << " frame updates, "
+            << test::body_number(live.dom, "image-loads") << " images, "
+            << test::body_number(live.dom, "map-updates") << " map updates, "
+            << test::body_number(live.dom, "drawn-landmarks") << " landmarks, "
+            << test::body_number(live.dom, "drawn-keyframes") << " keyframes drawn\n";
 
   // The same page for the finished run, played through with the slider.
   const auto view_log = *dir_ / "view.log";
@@ -181,15 +123,17 @@ TEST_F(ViewerInBrowser, LiveRunAndFinishedRun) {
       test::cli() + " view --port 0 " + test::quoted(run.string()), view_log.string());
   const std::string view_url = wait_for_url(view_log, view);
   ASSERT_FALSE(view_url.empty()) << test::read_text(view_log);
-  const PageCheck recorded = open_page(view_url + "?play", 8000, artefacts() / "viewer_view.png");
+  const test::PageCheck recorded =
+      test::open_page(view_url + "?play", 8000, artefacts() / "viewer_view.png");
   kill(view, SIGTERM);
   EXPECT_EQ(test::wait_for(view).exit_code, 0) << test::read_text(view_log);
-  EXPECT_EQ(body_number(recorded.dom, "errors"), 0) << recorded.dom;
-  EXPECT_TRUE(console_errors(recorded.log).empty()) << console_errors(recorded.log).front();
+  EXPECT_EQ(test::body_number(recorded.dom, "errors"), 0) << recorded.dom;
+  EXPECT_TRUE(test::console_errors(recorded.log).empty())
+      << test::console_errors(recorded.log).front();
   EXPECT_NE(recorded.dom.find("data-mode=\"recorded\""), std::string::npos);
-  EXPECT_GE(body_number(recorded.dom, "frame-updates"), kMinFrameUpdates);
+  EXPECT_GE(test::body_number(recorded.dom, "frame-updates"), kMinFrameUpdates);
   expect_drawn_map_matches(recorded.dom, run);
-  std::cout << "recorded page: " << body_number(recorded.dom, "frame-updates")
+  std::cout << "recorded page: " << test::body_number(recorded.dom, "frame-updates")
             << " frame updates; screenshots in " << artefacts() << '\n';
 }
 

@@ -13,6 +13,7 @@
 #include "stillslam/system/run_statistics.hpp"
 #include "stillslam/util/error.hpp"
 #include "stillslam/viewer/live_content.hpp"
+#include "stillslam/viewer/three_js.hpp"
 
 namespace stillslam {
 namespace {

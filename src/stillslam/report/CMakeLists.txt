@@ -1,1 +1,2 @@
-target_sources(stillslam PRIVATE svg_plot.cpp run_report.cpp keypoint_overlay.cpp)
+target_sources(stillslam PRIVATE svg_plot.cpp run_report.cpp keypoint_overlay.cpp
+                                 frame_thumbnails.cpp report_scene.cpp thumbnail_strip.cpp html_text.cpp)

@@ -6,15 +6,44 @@
 #include <array>
 #include <map>
 
+#include <spdlog/spdlog.h>
+
 #include "stillslam/eval/ate.hpp"
+#include "stillslam/io/map_files.hpp"
 #include "stillslam/io/trajectory_io.hpp"
+#include "stillslam/report/html_text.hpp"
+#include "stillslam/report/report_scene.hpp"
 #include "stillslam/report/svg_plot.hpp"
 #include "stillslam/util/atomic_file.hpp"
 #include "stillslam/util/error.hpp"
 #include "stillslam/util/json_file.hpp"
+#include "stillslam/viewer/three_js.hpp"
 
 namespace stillslam {
 namespace {
+
+// The 3-D view's and the thumbnails' styles; the swatches and dots have the colours map_scene.js
+// and keypoint_overlay draw with.
+constexpr const char* kViewStyle =
+    ".note{color:#7a5200;background:#fff4d6;padding:6px 10px;border-radius:4px}"
+    ".map-view{width:1140px;height:560px;background:#0d1014;border-radius:4px;cursor:grab}"
+    ".map-controls{margin:6px 0;font-size:13px}.hint{color:#777;margin-left:16px}"
+    ".legend{color:#555;font-size:12px;margin:4px 0 16px}"
+    ".swatch{display:inline-block;width:14px;height:8px;margin:0 4px 0 10px}"
+    ".swatch.points{background:#c8ccd4}.swatch.keyframes{background:#5fb3f3}"
+    ".swatch.trajectory{background:#e05fd3}.swatch.truth{background:#56d364}"
+    ".swatch.mask{background:rgba(230,40,40,.5)}.swatch.box{border:2px solid #ffd700}"
+    ".dot{display:inline-block;width:8px;height:8px;border-radius:50%;margin:0 4px 0 10px}"
+    ".dot.kept{background:#00c800}.dot.rejected{background:#ff0000}"
+    ".thumbnails{display:flex;flex-wrap:wrap;gap:10px}"
+    ".thumbnails figure{margin:0;width:170px;font-size:12px}"
+    ".thumbnails img{display:block;border-radius:3px;background:#000;cursor:zoom-in}"
+    ".rejected{color:#d00}"
+    ".lightbox{position:fixed;inset:0;background:rgba(0,0,0,.85);display:flex;"
+    "align-items:center;justify-content:center;z-index:10;cursor:zoom-out}"
+    ".lightbox figure{margin:0;text-align:center}"
+    ".lightbox img{max-width:92vw;max-height:84vh}.lightbox figcaption{color:#eee;margin-top:6px}"
+    ".hidden{display:none!important}";
 
 constexpr std::array<const char*, 3> kAxisNames = {"x", "y", "z"};
 constexpr std::array<const char*, 8> kPalette = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
@@ -190,6 +219,10 @@ RunReportInput read_run_directory(const std::filesystem::path& run_dir) {
   if (std::filesystem::exists(run_dir / "metrics.json")) {
     input.metrics = read_json_file(run_dir / "metrics.json");
   }
+  if (std::filesystem::exists(run_dir / MapFiles::json)) {
+    input.scene = read_run_scene(run_dir, input.estimate);
+  }
+  input.thumbnails = read_thumbnail_list(run_dir);
   return input;
 }
 
@@ -199,8 +232,11 @@ std::string render_run_report(const RunReportInput& input) {
       "<style>body{{font-family:sans-serif;margin:24px;max-width:1180px}}"
       "table{{border-collapse:collapse;margin:8px 0 20px}}td,th{{border:1px solid #ccc;"
       "padding:3px 8px;text-align:right}}td:first-child,th:first-child{{text-align:left}}"
-      "svg{{margin:4px}}</style></head><body>\n<h1>stillslam run: {0}</h1>\n",
-      input.title);
+      "svg{{margin:4px}}{1}</style></head>\n<body data-drawn-landmarks=\"0\" "
+      "data-drawn-keyframes=\"0\" data-thumbnails=\"{2}\" data-thumbnail-loads=\"0\" "
+      "data-errors=\"0\">\n<h1>stillslam run: {0}</h1>\n",
+      html_escape(input.title), kViewStyle,
+      input.thumbnails ? input.thumbnails->pictures.size() : 0);
   const auto& run = input.stats.value("run", nlohmann::json::object());
   const auto& summary = input.stats.value("summary", nlohmann::json::object());
   html += fmt::format(
@@ -224,6 +260,9 @@ std::string render_run_report(const RunReportInput& input) {
   } else {
     html += "<p>No ground truth: no metrics.</p>\n";
   }
+  const bool draws_scene = input.scene && input.three_js;
+  html += scene_section(input.scene, input.three_js);
+  html += thumbnail_section(input.thumbnails);
   html += "<h2>Trajectory</h2>\n" + trajectory_views(shown, input.ground_truth);
   html +=
       "<p>Views: the top view shows the two axes along which the ground truth moves most, the "
@@ -233,13 +272,25 @@ std::string render_run_report(const RunReportInput& input) {
   }
   html += line_count_plot(input.stats);
   html += "<h2>Timing</h2>\n" + stage_table(input.stats) + timing_plot(input.stats);
+  html += report_scripts(draws_scene);
   html += "</body></html>\n";
   return html;
 }
 
 std::filesystem::path write_run_report(const std::filesystem::path& run_dir) {
+  RunReportInput input = read_run_directory(run_dir);
+  if (input.scene) {
+    // Copied, not inlined: the page stays small and readable, and the run folder (which holds
+    // the thumbnails too) is what gets copied elsewhere.
+    try {
+      write_file_atomically(run_dir / ReportThreeJs::file, read_three_js());
+      input.three_js = true;
+    } catch (const Error& error) {
+      spdlog::warn("report without its 3-D view: {}", error.what());
+    }
+  }
   const auto out = run_dir / "report.html";
-  write_file_atomically(out, render_run_report(read_run_directory(run_dir)));
+  write_file_atomically(out, render_run_report(input));
   return out;
 }
 

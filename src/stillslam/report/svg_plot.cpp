@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "stillslam/report/html_text.hpp"
+
 namespace stillslam {
 namespace {
 
@@ -31,29 +33,6 @@ struct Range {
     }
   }
 };
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string tick_label(double value, double step) {
   const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
@@ -118,7 +97,7 @@ std::string SvgLinePlot::render() const {
       style_.width, style_.height);
   svg += fmt::format(R"svg(<text x="{}" y="18" font-size="13" font-weight="bold">{}</text>)svg"
                      "\n",
-                     left, escape(style_.title));
+                     left, html_escape(style_.title));
   svg +=
       fmt::format(R"svg(<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#888"/>)svg"
                   "\n",
@@ -142,11 +121,11 @@ std::string SvgLinePlot::render() const {
   }
   svg += fmt::format(R"svg(<text x="{}" y="{}" text-anchor="middle">{}</text>)svg"
                      "\n",
-                     left + plot_w / 2, style_.height - 8, escape(style_.x_label));
+                     left + plot_w / 2, style_.height - 8, html_escape(style_.x_label));
   svg += fmt::format(
       R"svg(<text x="14" y="{0}" text-anchor="middle" transform="rotate(-90 14 {0})">{1}</text>)svg"
       "\n",
-      top + plot_h / 2, escape(style_.y_label));
+      top + plot_h / 2, html_escape(style_.y_label));
 
   double legend_x = left + 8;
   for (const auto& series : series_) {
@@ -159,12 +138,12 @@ std::string SvgLinePlot::render() const {
     }
     svg += fmt::format(R"svg(<polyline fill="none" stroke="{}" stroke-width="1.4" points="{}"/>)svg"
                        "\n",
-                       escape(series.colour), points);
+                       html_escape(series.colour), points);
     svg += fmt::format(R"svg(<rect x="{0:.0f}" y="{1}" width="12" height="3" fill="{2}"/>)svg"
                        R"svg(<text x="{3:.0f}" y="{4}">{5}</text>)svg"
                        "\n",
-                       legend_x, top + 10, escape(series.colour), legend_x + 16, top + 14,
-                       escape(series.label));
+                       legend_x, top + 10, html_escape(series.colour), legend_x + 16, top + 14,
+                       html_escape(series.label));
     legend_x += 30.0 + 6.5 * static_cast<double>(series.label.size());
   }
   svg += "</svg>\n";

@@ -105,6 +105,8 @@ std::vector<SettingKey> stereo_setting_keys();
 std::vector<SettingKey> enhance_setting_keys();
 // The Viewer.* keys (viewer_setting_keys.cpp).
 std::vector<SettingKey> viewer_setting_keys();
+// The Report.* keys (report_setting_keys.cpp).
+std::vector<SettingKey> report_setting_keys();
 
 // The Initializer.* keys (monocular_setting_keys.cpp).
 std::vector<SettingKey> monocular_setting_keys();

@@ -17,6 +17,7 @@
 #include "stillslam/features/line_settings.hpp"
 #include "stillslam/features/orb_settings.hpp"
 #include "stillslam/features/stereo_matcher.hpp"
+#include "stillslam/report/report_settings.hpp"
 #include "stillslam/semantics/class_policy.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/semantics/object_detector.hpp"
@@ -124,8 +125,9 @@ struct Settings {
   DeblurSettings enhance;     // Enhance.*: image enhancement before tracking
   LineSettings lines;         // Lines.*: line features (YPL-SLAM), off by default
   MonocularInitializerSettings monocular_initializer;  // Initializer.*: monocular runs
-  DenseSettings dense;        // Dense.*: the dense map after the run, off by default
-  ViewerSettings viewer;      // Viewer.*: the browser viewer (run --viewer)
+  DenseSettings dense;    // Dense.*: the dense map after the run, off by default
+  ViewerSettings viewer;  // Viewer.*: the browser viewer (run --viewer)
+  ReportSettings report;  // Report.*: the frame thumbnails a run keeps for report.html
 
   std::filesystem::path source_file;  // empty when built from defaults
   // Primary names (see describe()) of the keys that the file or an override set; every other

@@ -29,6 +29,9 @@ RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
           ? make_playback_source(dataset, range, *options.playback_rate, options.bad_frames)
           : make_sequential_source(dataset, range, options.prefetch_frames, options.bad_frames);
 
+  for (FrameObserver* observer : options.observers) {
+    observer->run_started(range);
+  }
   RunOutput output;
   const Stopwatch wall;
   std::size_t handled = 0;
@@ -83,8 +86,8 @@ RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
                              draw_keypoint_rejection(frame.colour, *result.rejection, mask));
       }
     }
-    if (options.observer != nullptr) {
-      options.observer->frame_tracked(frame, result, record, tracker);
+    for (FrameObserver* observer : options.observers) {
+      observer->frame_tracked(frame, result, record, tracker);
     }
     output.statistics.add(std::move(record));
     if (result.pose) {

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <stop_token>
+#include <vector>
 
 #include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/io/frame_sequence.hpp"
@@ -29,8 +30,8 @@ struct RunOptions {
   std::optional<GroundTruthMasks> ground_truth_masks;
   // When set, a PNG per frame of the kept and rejected keypoints goes here.
   std::filesystem::path rejection_pictures;
-  // Told of every tracked frame when set (the viewer); not owned.
-  FrameObserver* observer = nullptr;
+  // Told of every tracked frame, in this order (the viewer, the report's thumbnails); not owned.
+  std::vector<FrameObserver*> observers;
 };
 
 struct RunOutput {

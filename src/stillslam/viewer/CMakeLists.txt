@@ -1,15 +1,18 @@
 target_sources(stillslam PRIVATE snapshots.cpp snapshot_board.cpp snapshot_publisher.cpp
                                  frame_picture.cpp live_content.cpp recorded_run.cpp
-                                 viewer_server.cpp live_viewer.cpp)
+                                 viewer_server.cpp live_viewer.cpp three_js.cpp run_scene.cpp)
 target_include_directories(stillslam SYSTEM PRIVATE ${STILLSLAM_HTTPLIB_INCLUDE_DIR})
 target_link_libraries(stillslam PUBLIC ${STILLSLAM_HTTPLIB_LIBRARY})
 
-# The page, its script and style are compiled into the binary (viewer_assets.hpp).
+# The page, its script and style are compiled into the binary (viewer_assets.hpp), with the
+# scripts report.html embeds.
 set(viewer_asset_files
   index_html=${CMAKE_CURRENT_SOURCE_DIR}/assets/index.html
   viewer_css=${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.css
+  page_probe_js=${CMAKE_CURRENT_SOURCE_DIR}/assets/page_probe.js
   viewer_js=${CMAKE_CURRENT_SOURCE_DIR}/assets/viewer.js
-  map_scene_js=${CMAKE_CURRENT_SOURCE_DIR}/assets/map_scene.js)
+  map_scene_js=${CMAKE_CURRENT_SOURCE_DIR}/assets/map_scene.js
+  report_js=${CMAKE_CURRENT_SOURCE_DIR}/assets/report.js)
 set(viewer_asset_sources)
 foreach(asset IN LISTS viewer_asset_files)
   string(REPLACE "=" ";" pair "${asset}")

@@ -9,9 +9,8 @@
 
 namespace stillslam {
 
-std::string frame_picture_jpeg(const cv::Mat& colour,
-                               const std::optional<KeypointRejection>& rejection,
-                               const ViewerSettings& settings) {
+cv::Mat frame_picture(const cv::Mat& colour, const std::optional<KeypointRejection>& rejection,
+                      int max_width) {
   cv::Mat picture;
   if (rejection) {
     cv::Mat objects = colour.clone();
@@ -20,14 +19,18 @@ std::string frame_picture_jpeg(const cv::Mat& colour,
   } else {
     picture = colour;
   }
-  if (picture.cols > settings.image_width) {
-    const double scale = static_cast<double>(settings.image_width) / picture.cols;
+  if (picture.cols > max_width) {
+    const double scale = static_cast<double>(max_width) / picture.cols;
     cv::Mat smaller;
     cv::resize(picture, smaller, cv::Size(), scale, scale, cv::INTER_AREA);
     picture = smaller;
   }
+  return picture;
+}
+
+std::string jpeg_bytes(const cv::Mat& picture, int quality) {
   std::vector<unsigned char> bytes;
-  cv::imencode(".jpg", picture, bytes, {cv::IMWRITE_JPEG_QUALITY, settings.jpeg_quality});
+  cv::imencode(".jpg", picture, bytes, {cv::IMWRITE_JPEG_QUALITY, quality});
   return {bytes.begin(), bytes.end()};
 }
 

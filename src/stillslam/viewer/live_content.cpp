@@ -63,7 +63,8 @@ std::optional<std::string> LiveContent::frame_jpeg(std::optional<std::size_t> /*
   }
   const std::lock_guard lock(jpeg_mutex_);
   if (jpeg_of_ != snapshot) {
-    jpeg_ = frame_picture_jpeg(snapshot->colour, snapshot->rejection, settings_);
+    jpeg_ = jpeg_bytes(frame_picture(snapshot->colour, snapshot->rejection, settings_.image_width),
+                       settings_.jpeg_quality);
     jpeg_of_ = snapshot;
   }
   return jpeg_;

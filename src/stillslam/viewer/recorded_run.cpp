@@ -2,12 +2,12 @@
 
 #include <thread>
 
-#include "stillslam/io/map_files.hpp"
 #include "stillslam/io/trajectory_io.hpp"
 #include "stillslam/system/run_outputs.hpp"
 #include "stillslam/util/error.hpp"
 #include "stillslam/util/json_file.hpp"
 #include "stillslam/viewer/live_content.hpp"
+#include "stillslam/viewer/run_scene.hpp"
 
 namespace stillslam {
 
@@ -24,27 +24,17 @@ RecordedRun::RecordedRun(const std::filesystem::path& run_dir)
       throw Error(stats_file, "a frame without a numeric \"timestamp\"");
     }
   }
-  const auto map_file = run_dir / MapFiles::json;
-  if (!std::filesystem::exists(map_file)) {
-    throw Error(map_file, "missing: the run was made before `run` wrote its map; run it again");
-  }
   const Trajectory trajectory = read_tum_trajectory(run_dir / RunFiles::trajectory);
   for (const StampedPose& pose : trajectory) {
     poses_.emplace(pose.timestamp, pose.pose);
   }
-  map_ = map_view_json(read_map_json(map_file));
-  map_["trajectory"] = trajectory_positions_json(trajectory);
+  RunScene scene = read_run_scene(run_dir, trajectory);
+  map_ = std::move(scene.map);
+  ground_truth_ = std::move(scene.ground_truth);
   map_["frame_index"] = frames_.empty() ? 0 : frames_.back().value("index", 0);
   map_["counters"] = stats.contains("summary") && stats["summary"].contains("tracker")
                          ? stats["summary"]["tracker"]
                          : nlohmann::json::object();
-  const auto ground_truth_file = run_dir / RunFiles::ground_truth;
-  ground_truth_ = nlohmann::json::array();
-  if (std::filesystem::exists(ground_truth_file) && !trajectory.empty()) {
-    ground_truth_ =
-        ground_truth_positions_json(read_tum_trajectory(ground_truth_file),
-                                    trajectory.front().timestamp, trajectory.front().pose);
-  }
 }
 
 nlohmann::json RecordedRun::info() const {

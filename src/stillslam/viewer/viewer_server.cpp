@@ -2,14 +2,14 @@
 
 #include <atomic>
 #include <charconv>
-#include <fstream>
-#include <sstream>
+#include <chrono>
 #include <thread>
 
 #include <fmt/format.h>
 #include <httplib.h>
 
 #include "stillslam/util/error.hpp"
+#include "stillslam/viewer/three_js.hpp"
 #include "stillslam/viewer/viewer_assets.hpp"
 
 namespace stillslam {
@@ -19,16 +19,6 @@ constexpr std::size_t kMaxRequestBody = 0;  // read-only: no request carries a b
 // Threads beyond the event streams, so a page's plain requests never wait for a stream to end.
 constexpr int kRequestThreads = 6;
 constexpr auto kStreamPoll = std::chrono::milliseconds(500);
-
-std::string read_whole_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw Error(file, "cannot read three.js (install Debian's libjs-three)");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // "index" of the query: a frame number, or nullopt when absent; false when not a number.
 bool frame_index(const httplib::Request& request, std::optional<std::size_t>& index) {
@@ -57,17 +47,13 @@ std::string event(const std::string& name, const nlohmann::json& data) {
 
 }  // namespace
 
-std::filesystem::path three_js_file() {
-  return "/usr/share/javascript/three/three.min.js";
-}
-
 class ViewerServer::Impl {
  public:
   Impl(const ViewerContent& content, const ViewerAddress& address, const ViewerSettings& settings)
       : content_(content),
         host_(address.host),
         max_streams_(settings.max_clients),
-        three_js_(read_whole_file(three_js_file())) {
+        three_js_(read_three_js()) {
     const int threads = settings.max_clients + kRequestThreads;
     server_.new_task_queue = [threads] {
       return new httplib::ThreadPool(static_cast<std::size_t>(threads));
@@ -121,7 +107,15 @@ class ViewerServer::Impl {
                       host_, address.port));
     }
     port_ = port;
-    thread_ = std::thread([this] { server_.listen_after_bind(); });
+    thread_ = std::thread([this] {
+      server_.listen_after_bind();
+      listen_returned_ = true;
+    });
+    // httplib's stop() does nothing until the accept loop has begun, so a server destroyed at
+    // once (a failed start, a test) would never stop: wait for the loop to run.
+    while (!server_.is_running() && !listen_returned_) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
   }
 
   ~Impl() {
@@ -144,6 +138,7 @@ class ViewerServer::Impl {
     add_asset("/", viewer_assets::index_html, "text/html; charset=utf-8");
     add_asset("/index.html", viewer_assets::index_html, "text/html; charset=utf-8");
     add_asset("/viewer.css", viewer_assets::viewer_css, "text/css");
+    add_asset("/page_probe.js", viewer_assets::page_probe_js, "text/javascript");
     add_asset("/viewer.js", viewer_assets::viewer_js, "text/javascript");
     add_asset("/map_scene.js", viewer_assets::map_scene_js, "text/javascript");
     add_asset("/three.min.js", three_js_, "text/javascript");
@@ -242,6 +237,7 @@ class ViewerServer::Impl {
   httplib::Server server_;
   std::atomic<int> streams_{0};
   std::atomic<bool> stopping_{false};
+  std::atomic<bool> listen_returned_{false};
   int port_ = 0;
   std::thread thread_;
 };

@@ -17,12 +17,10 @@ struct ViewerAddress {
   int port = 8765;                 // 0 = any free port (tests)
 };
 
-// Where three.js comes from: Debian's libjs-three, read once when the server starts.
-std::filesystem::path three_js_file();
-
 class ViewerServer {
  public:
-  // Throws Error when three.js is missing or the address cannot be bound (naming both).
+  // Throws Error when three.js (three_js.hpp, read once here) is missing or the address cannot
+  // be bound (naming both).
   ViewerServer(const ViewerContent& content, const ViewerAddress& address,
                const ViewerSettings& settings);
   ~ViewerServer();

@@ -186,9 +186,39 @@ class MapScene {
     this.setLine('trajectory', map.trajectory || [], 0xe05fd3);
     if (!this.framed && this.drawnLandmarks > 0) {
       this.framed = true;
-      this.control.frame(new THREE.Box3().setFromObject(this.world));
+      this.control.frame(this.viewBox(points, map.trajectory || []));
     }
     this.render();
+  }
+
+  // What the first view looks at: the trajectory and the central 90 % of the landmarks along
+  // each axis (a few far-off landmarks would otherwise shrink the map to a dot).
+  viewBox(points, trajectory) {
+    this.world.updateMatrixWorld();
+    const toScreen = this.world.matrixWorld;
+    const v = new THREE.Vector3();
+    const axes = [[], [], []];
+    for (let i = 0; i + 2 < points.length; i += 3) {
+      v.set(points[i], points[i + 1], points[i + 2]).applyMatrix4(toScreen);
+      axes[0].push(v.x);
+      axes[1].push(v.y);
+      axes[2].push(v.z);
+    }
+    const box = new THREE.Box3();
+    if (axes[0].length > 0) {
+      const low = [];
+      const high = [];
+      for (const values of axes) {
+        values.sort((a, b) => a - b);
+        low.push(values[Math.floor(0.05 * (values.length - 1))]);
+        high.push(values[Math.ceil(0.95 * (values.length - 1))]);
+      }
+      box.set(new THREE.Vector3(...low), new THREE.Vector3(...high));
+    }
+    for (let i = 0; i + 2 < trajectory.length; i += 3) {
+      box.expandByPoint(v.set(trajectory[i], trajectory[i + 1], trajectory[i + 2]).applyMatrix4(toScreen));
+    }
+    return box;
   }
 
   setLine(name, flat, color) {

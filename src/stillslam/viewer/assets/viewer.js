@@ -1,16 +1,12 @@
 // The viewer page: a live run (server-sent events from `stillslam run --viewer`) or a finished
 // one (`stillslam view`, scrubbed with the slider). It writes what it drew into <body>'s data
-// attributes (frame updates, drawn landmarks and keyframes, errors) so a headless browser test
-// can compare them with the server's figures.
+// attributes (frame updates, drawn landmarks and keyframes; page_probe.js counts errors) so a
+// headless browser test can compare them with the server's figures.
 'use strict';
 
 const body = document.body;
 const $ = (id) => document.getElementById(id);
-const bump = (name) => { body.dataset[name] = String(Number(body.dataset[name] || 0) + 1); };
-window.addEventListener('error', () => bump('errors'));
-const consoleError = console.error.bind(console);
-console.error = (...args) => { bump('errors'); consoleError(...args); };
-window.addEventListener('unhandledrejection', () => bump('errors'));
+const { bump } = window.StillslamProbe;  // page_probe.js: counters and script errors
 
 const STAGE_COLOURS = {
   load: '#6c7a89', registration: '#8fbcbb', enhance: '#88c0d0', features: '#5fb3f3',
