@@ -13,33 +13,22 @@
 namespace stillslam {
 namespace {
 
-// A line observed from `T_camera_world`: the true segment's endpoints projected, with
-// Gaussian noise of `noise_px` added to each. nullopt when an endpoint leaves the image.
+// A line observed from `T_camera_world` (test::observe_segment), as a pose-solve observation.
 std::optional<LineObservation> observe_line(const PinholeCamera& camera, const SE3& T_camera_world,
                                             const LineSegment3d& segment, double noise_px,
                                             std::mt19937& rng) {
-  const Eigen::Vector3d start = T_camera_world * segment.start;
-  const Eigen::Vector3d end = T_camera_world * segment.end;
-  if (start.z() < 0.3 || end.z() < 0.3) {
+  const auto measurement = test::observe_segment(camera, T_camera_world, segment, noise_px, rng);
+  if (!measurement) {
     return std::nullopt;
   }
-  std::normal_distribution<double> noise(0.0, noise_px);
   LineObservation observation;
   observation.line_world = segment.line();
-  observation.measurement.start = camera.project(start) + Eigen::Vector2d(noise(rng), noise(rng));
-  observation.measurement.end = camera.project(end) + Eigen::Vector2d(noise(rng), noise(rng));
-  if (!camera.is_inside(observation.measurement.start) ||
-      !camera.is_inside(observation.measurement.end) ||
-      (observation.measurement.end - observation.measurement.start).norm() < 30.0) {
-    return std::nullopt;
-  }
-  observation.measurement.inv_sigma2 = 1.0 / (noise_px * noise_px);
+  observation.measurement = *measurement;
   return observation;
 }
 
 LineSegment3d random_segment(std::mt19937& rng) {
-  const Eigen::Vector3d a = test::synthetic_point(rng, -1.5, 1.5);
-  return {a, a + test::gaussian_vector(rng, 0.6)};
+  return test::random_segment(rng);
 }
 
 TEST(LineReprojectionCost, AnalyticJacobianMatchesFiniteDifferencesOnTheManifold) {

@@ -12,9 +12,11 @@
 #include <Eigen/Core>
 
 #include "stillslam/camera/pinhole_camera.hpp"
+#include "stillslam/geometry/plucker_line.hpp"
 #include "stillslam/geometry/se3.hpp"
 #include "stillslam/geometry/so3.hpp"
 #include "stillslam/optimize/bundle_adjuster.hpp"
+#include "stillslam/optimize/line_reprojection_cost.hpp"
 #include "stillslam/optimize/reprojection.hpp"
 
 namespace stillslam::test {
@@ -96,6 +98,36 @@ inline void make_gross_outlier(KeypointMeasurement& measurement, double magnitud
   if (measurement.u_right) {
     *measurement.u_right += shift.x();
   }
+}
+
+// A segment's endpoints seen from `T_camera_world`, each with Gaussian noise of `noise_px`
+// (inv_sigma2 to match). nullopt when an endpoint is behind or outside, or the segment is
+// shorter than 30 px.
+inline std::optional<LineMeasurement> observe_segment(const PinholeCamera& camera,
+                                                      const SE3& T_camera_world,
+                                                      const LineSegment3d& segment, double noise_px,
+                                                      std::mt19937& rng) {
+  const Eigen::Vector3d start = T_camera_world * segment.start;
+  const Eigen::Vector3d end = T_camera_world * segment.end;
+  if (start.z() < 0.3 || end.z() < 0.3) {
+    return std::nullopt;
+  }
+  std::normal_distribution<double> noise(0.0, noise_px);
+  LineMeasurement measurement;
+  measurement.start = camera.project(start) + Eigen::Vector2d(noise(rng), noise(rng));
+  measurement.end = camera.project(end) + Eigen::Vector2d(noise(rng), noise(rng));
+  if (!camera.is_inside(measurement.start) || !camera.is_inside(measurement.end) ||
+      (measurement.end - measurement.start).norm() < 30.0) {
+    return std::nullopt;
+  }
+  measurement.inv_sigma2 = 1.0 / (noise_px * noise_px);
+  return measurement;
+}
+
+// A segment about 1 m long in the box the synthetic keyframes look at.
+inline LineSegment3d random_segment(std::mt19937& rng, double x_min = -1.5, double x_max = 1.5) {
+  const Eigen::Vector3d a = synthetic_point(rng, x_min, x_max);
+  return {a, a + gaussian_vector(rng, 0.6)};
 }
 
 // Ground truth and a perturbed bundle-adjustment problem built from it.

@@ -103,4 +103,38 @@ OrthonormalLine OrthonormalLine::plus(const Vector4d& delta) const {
   return {u_ * rotation, w_ * planar};
 }
 
+Vector4d OrthonormalLine::minus(const OrthonormalLine& other) const {
+  Vector4d delta;
+  delta.head<3>() = so3_log(Eigen::Quaterniond(u_.transpose() * other.u_));
+  const Eigen::Matrix2d planar = w_.transpose() * other.w_;
+  delta(3) = std::atan2(planar(1, 0), planar(0, 0));
+  return delta;
+}
+
+Eigen::Matrix<double, 6, 4> OrthonormalLine::plucker_jacobian() const {
+  // to_plucker: n = (w1 / w2) u1, v = u2. U exp([theta]x) moves u_i by U (theta x e_i), and
+  // W R(phi) turns the angle of (w1, w2), so d(w1 / w2) / dphi = -1 / w2^2.
+  const double w1 = w_(0, 0);
+  const double w2 = w_(1, 0);
+  const Eigen::Vector3d u1 = u_.col(0);
+  const Eigen::Vector3d u2 = u_.col(1);
+  const Eigen::Vector3d u3 = u_.col(2);
+  Eigen::Matrix<double, 6, 4> jacobian = Eigen::Matrix<double, 6, 4>::Zero();
+  jacobian.block<3, 1>(0, 1) = -(w1 / w2) * u3;
+  jacobian.block<3, 1>(0, 2) = (w1 / w2) * u2;
+  jacobian.block<3, 1>(0, 3) = -u1 / (w2 * w2);
+  jacobian.block<3, 1>(3, 0) = u3;
+  jacobian.block<3, 1>(3, 2) = -u1;
+  return jacobian;
+}
+
+LineSegment3d LineSegment3d::projected_onto(const PluckerLine& line) const {
+  const Eigen::Vector3d direction = line.direction().normalized();
+  const Eigen::Vector3d base = line.closest_point_to_origin();
+  const auto onto = [&](const Eigen::Vector3d& point) {
+    return Eigen::Vector3d(base + direction.dot(point - base) * direction);
+  };
+  return {onto(start), onto(end)};
+}
+
 }  // namespace stillslam

@@ -79,6 +79,12 @@ class OrthonormalLine {
 
   // The 4-dof update U <- U exp([theta]x), W <- W R(phi) for delta = (theta, phi).
   [[nodiscard]] OrthonormalLine plus(const Vector4d& delta) const;
+  // The step delta with this->plus(delta) == other (for lines near each other).
+  [[nodiscard]] Vector4d minus(const OrthonormalLine& other) const;
+  // d to_plucker(plus(delta)) / d delta at delta = 0, 6 x 4 over [n; v]: with u_i the columns
+  // of U and (w1, w2) the first column of W, d n = (w1 / w2) [0, -u3, u2] dtheta - u1 / w2^2 dphi
+  // and d v = [u3, 0, -u1] dtheta.
+  [[nodiscard]] Eigen::Matrix<double, 6, 4> plucker_jacobian() const;
 
   [[nodiscard]] const Eigen::Matrix3d& u() const { return u_; }
   [[nodiscard]] const Eigen::Matrix2d& w() const { return w_; }
@@ -96,6 +102,9 @@ struct LineSegment3d {
 
   [[nodiscard]] PluckerLine line() const { return PluckerLine::through(start, end); }
   [[nodiscard]] double length() const { return (end - start).norm(); }
+  // The segment moved onto `line`: each endpoint replaced by its closest point on the line (after
+  // an optimiser moved the infinite line, the endpoints follow it).
+  [[nodiscard]] LineSegment3d projected_onto(const PluckerLine& line) const;
 };
 
 }  // namespace stillslam

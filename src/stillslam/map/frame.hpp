@@ -13,6 +13,7 @@
 #include "stillslam/geometry/se3.hpp"
 #include "stillslam/loop/bow_vector.hpp"
 #include "stillslam/map/camera_rig.hpp"
+#include "stillslam/optimize/point_line_weights.hpp"
 
 namespace stillslam {
 
@@ -74,6 +75,10 @@ class Frame {
   // The same for line segment i.
   std::vector<MapLine*> line_landmarks;
   std::vector<bool> line_outliers;
+
+  // lambda_p and lambda_l (eqs 11-12) as the tracker weighed this image's terms; a keyframe
+  // keeps them for bundle adjustment. Points only: {1, 0}.
+  PointLineWeights term_weights;
 
   // Reference keyframe: the one sharing most landmarks with this frame.
   KeyFrame* reference_keyframe = nullptr;

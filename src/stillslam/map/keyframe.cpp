@@ -43,6 +43,7 @@ KeyFrame::KeyFrame(std::uint64_t id, const Frame& frame)
     : id_(id),
       frame_id_(frame.id()),
       semantics_(frame.semantics),
+      term_weights_(frame.term_weights),
       timestamp_(frame.timestamp()),
       rig_(frame.rig_ptr()),
       observations_(frame.observations()),

@@ -33,6 +33,8 @@ class KeyFrame {
   [[nodiscard]] std::size_t size() const { return observations_.size(); }
   // Its frame's dynamic-object masks: a dynamic keyframe keeps them (lightweight paper eq. 3).
   [[nodiscard]] const FrameSemantics& semantics() const { return semantics_; }
+  // Its frame's lambda_p, lambda_l (Frame::term_weights), which its observations carry into BA.
+  [[nodiscard]] const PointLineWeights& term_weights() const { return term_weights_; }
 
   [[nodiscard]] const SE3& pose() const { return pose_cw_; }  // T_camera_world
   [[nodiscard]] const SE3& pose_inverse() const { return pose_wc_; }
@@ -101,6 +103,7 @@ class KeyFrame {
   std::uint64_t id_;
   std::uint64_t frame_id_;
   FrameSemantics semantics_;
+  PointLineWeights term_weights_;
   double timestamp_;
   std::shared_ptr<const CameraRig> rig_;
   FeatureObservations observations_;

@@ -43,6 +43,7 @@ class Landmark : public LandmarkVisibility {
   // Marks for algorithms that walk the map.
   std::uint64_t track_reference_for_frame = 0;
   std::uint64_t last_frame_seen = 0;
+  std::uint64_t local_ba_for_keyframe = 0;
 
  protected:
   Landmark(std::uint64_t id, KeyFrame* reference, std::uint64_t created_in_frame);

@@ -17,6 +17,10 @@ void MapLine::set_segment(const LineSegment3d& segment_world) {
   line_ = segment_world.line();
 }
 
+void MapLine::set_line(const PluckerLine& line_world) {
+  set_segment(segment_.projected_onto(line_world));
+}
+
 void MapLine::add_observation(KeyFrame* keyframe, std::size_t segment) {
   insert_observation(keyframe, segment);
 }

@@ -20,6 +20,9 @@ class MapLine : public Landmark {
   [[nodiscard]] const LineSegment3d& segment() const { return segment_; }
   [[nodiscard]] const PluckerLine& line() const { return line_; }
   void set_segment(const LineSegment3d& segment_world);
+  // An optimiser moved the infinite line: the endpoints follow it (each to its closest point on
+  // the new line), so display and culling see the segment where the line now is.
+  void set_line(const PluckerLine& line_world);
 
   // --- observations ------------------------------------------------------------------------
   // Two per keyframe, as ORB-SLAM counts a keypoint with depth: a segment gives two endpoint

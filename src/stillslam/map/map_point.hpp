@@ -59,7 +59,6 @@ class MapPoint : public Landmark {
   [[nodiscard]] MapPoint* replaced_by() const { return replaced_by_; }
 
   // Marks for algorithms that walk the map (beside Landmark's).
-  std::uint64_t local_ba_for_keyframe = 0;
   std::uint64_t fuse_candidate_for_keyframe = 0;
   std::uint64_t loop_point_for_keyframe = 0;
   std::uint64_t corrected_by_keyframe = 0;

@@ -11,6 +11,7 @@ WholeMapProblem whole_map_problem(const Map& map) {
   WholeMapProblem whole;
   whole.keyframes = map.keyframes();
   whole.points = map.points();
+  whole.lines = map.lines();
   if (whole.keyframes.empty()) {
     return whole;
   }
@@ -22,19 +23,40 @@ WholeMapProblem whole_map_problem(const Map& map) {
     keyframe_index[keyframe] = problem.keyframes.size();
     problem.keyframes.push_back({keyframe->id(), keyframe->pose(), keyframe->id() == 0});
   }
-  for (std::size_t p = 0; p < whole.points.size(); ++p) {
-    const MapPoint* point = whole.points[p];
-    problem.points.push_back({point->id(), point->position(), false});
-    for (const auto& [observer, index] : point->observations()) {
-      const auto it = keyframe_index.find(observer);
-      if (it == keyframe_index.end()) {
-        continue;
-      }
-      problem.observations.push_back(bundle_observation(*observer, index, it->second, p));
-    }
+  for (MapPoint* point : whole.points) {
+    add_landmark_to_problem<MapPoint>(point, keyframe_index, problem, nullptr);
+  }
+  for (MapLine* line : whole.lines) {
+    add_landmark_to_problem<MapLine>(line, keyframe_index, problem, nullptr);
   }
   return whole;
 }
+
+namespace {
+
+// Solved landmarks (of one kind) take their solution; ones made since the problem was copied
+// keep their place in their reference keyframe's camera, X' = T_rw'^-1 T_rw X (`move` is given
+// T_rw'^-1 and T_rw).
+template <typename Landmark, typename Solution, typename Move>
+void place_landmarks(const std::vector<Landmark*>& current,
+                     const std::vector<Landmark*>& solved_landmarks,
+                     const std::vector<Solution>& solutions,
+                     const std::unordered_map<const KeyFrame*, SE3>& old_pose, Move move) {
+  std::unordered_map<const Landmark*, const Solution*> solution_of;
+  for (std::size_t i = 0; i < solved_landmarks.size(); ++i) {
+    solution_of.emplace(solved_landmarks[i], &solutions[i]);
+  }
+  for (Landmark* landmark : current) {
+    if (const auto it = solution_of.find(landmark); it != solution_of.end()) {
+      apply_solution(*landmark, *it->second);
+    } else if (const KeyFrame* reference = landmark->reference_keyframe();
+               reference != nullptr && old_pose.contains(reference)) {
+      move(*landmark, reference->pose_inverse(), old_pose.at(reference));
+    }
+  }
+}
+
+}  // namespace
 
 void apply_whole_map_solution(Map& map, const WholeMapProblem& solved) {
   std::unordered_map<const KeyFrame*, SE3> solved_pose;
@@ -71,22 +93,17 @@ void apply_whole_map_solution(Map& map, const WholeMapProblem& solved) {
     }
   }
 
-  std::unordered_map<const MapPoint*, Eigen::Vector3d> solved_position;
-  for (std::size_t p = 0; p < solved.points.size(); ++p) {
-    solved_position.emplace(solved.points[p], solved.problem.points[p].position_world);
-  }
-  for (MapPoint* point : map.points()) {
-    if (const auto it = solved_position.find(point); it != solved_position.end()) {
-      point->set_position(it->second);
-    } else if (const KeyFrame* reference = point->reference_keyframe();
-               reference != nullptr && old_pose.contains(reference)) {
-      // Same place in its reference keyframe's camera: X' = T_rw'^-1 T_rw X.
-      point->set_position(reference->pose_inverse() * (old_pose.at(reference) * point->position()));
-    } else {
-      continue;
-    }
-    point->update_normal_and_depth();
-  }
+  place_landmarks(map.points(), solved.points, solved.problem.points, old_pose,
+                  [](MapPoint& point, const SE3& new_inverse, const SE3& old) {
+                    point.set_position(new_inverse * (old * point.position()));
+                    point.update_normal_and_depth();
+                  });
+  place_landmarks(
+      map.lines(), solved.lines, solved.problem.lines, old_pose,
+      [](MapLine& line, const SE3& new_inverse, const SE3& old) {
+        const LineSegment3d& segment = line.segment();
+        line.set_segment({new_inverse * (old * segment.start), new_inverse * (old * segment.end)});
+      });
 }
 
 GlobalBundleAdjustmentReport solve_whole_map(WholeMapProblem& whole,
@@ -94,12 +111,13 @@ GlobalBundleAdjustmentReport solve_whole_map(WholeMapProblem& whole,
   GlobalBundleAdjustmentReport report;
   report.keyframes = whole.problem.keyframes.size();
   report.points = whole.problem.points.size();
-  report.observations = whole.problem.observations.size();
+  report.lines = whole.problem.lines.size();
+  report.observations = whole.problem.observations.size() + whole.problem.line_observations.size();
   if (whole.keyframes.empty()) {
     return report;
   }
   const BundleAdjustmentResult result = global_bundle_adjust(whole.problem, options);
-  report.outliers = result.outlier_observations.size();
+  report.outliers = result.outlier_observations.size() + result.outlier_line_observations.size();
   report.initial_cost = result.initial_cost;
   report.final_cost = result.final_cost;
   report.aborted = result.aborted;

@@ -18,6 +18,7 @@ struct WholeMapProblem {
   BundleProblem problem;
   std::vector<KeyFrame*> keyframes;  // problem.keyframes[k] is keyframes[k]
   std::vector<MapPoint*> points;     // problem.points[p] is points[p]
+  std::vector<MapLine*> lines;       // problem.lines[l] is lines[l]
 };
 
 // The caller holds at least the map's read lock.
@@ -33,8 +34,9 @@ void apply_whole_map_solution(Map& map, const WholeMapProblem& solved);
 struct GlobalBundleAdjustmentReport {
   std::size_t keyframes = 0;
   std::size_t points = 0;
-  std::size_t observations = 0;
-  std::size_t outliers = 0;  // observations failing the final chi-square / depth test
+  std::size_t lines = 0;
+  std::size_t observations = 0;  // of both kinds
+  std::size_t outliers = 0;      // observations failing the final chi-square / depth test
   double initial_cost = 0.0;
   double final_cost = 0.0;
   bool aborted = false;  // the options' stop flag ended the solve

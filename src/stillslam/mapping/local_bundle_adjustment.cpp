@@ -1,16 +1,91 @@
 #include "stillslam/mapping/local_bundle_adjustment.hpp"
 
-#include <unordered_map>
+#include "stillslam/optimize/line_reprojection_cost.hpp"
 
 namespace stillslam {
 namespace {
+
+// The problem's landmarks and observations of one kind.
+std::vector<BundlePoint>& entries(BundleProblem& problem, const MapPoint* /*kind*/) {
+  return problem.points;
+}
+std::vector<BundleLine>& entries(BundleProblem& problem, const MapLine* /*kind*/) {
+  return problem.lines;
+}
+std::vector<BundleObservation>& observations_of(BundleProblem& problem, const MapPoint*) {
+  return problem.observations;
+}
+std::vector<BundleLineObservation>& observations_of(BundleProblem& problem, const MapLine*) {
+  return problem.line_observations;
+}
+BundlePoint entry(const MapPoint& point) {
+  return {point.id(), point.position(), false};
+}
+BundleLine entry(const MapLine& line) {
+  return {line.id(), line.line(), false};
+}
+
+std::optional<BundleObservation> observation_of(const KeyFrame& keyframe, std::size_t index,
+                                                std::size_t keyframe_index,
+                                                const MapPoint* /*kind*/, std::size_t point_index) {
+  return bundle_observation(keyframe, index, keyframe_index, point_index);
+}
+std::optional<BundleLineObservation> observation_of(const KeyFrame& keyframe, std::size_t index,
+                                                    std::size_t keyframe_index, const MapLine* kind,
+                                                    std::size_t line_index) {
+  return bundle_observation(keyframe, index, keyframe_index, kind, line_index);
+}
+
+// The keyframe no longer observes the landmark (an outlier observation), on both sides.
+void forget_observation(KeyFrame* observer, MapPoint* point) {
+  observer->erase_landmark(point);
+  point->erase_observation(observer);
+}
+void forget_observation(KeyFrame* observer, MapLine* line) {
+  if (const auto index = line->index_in(observer)) {
+    observer->erase_line_landmark(*index);
+  }
+  line->erase_observation(observer);
+}
 
 struct Window {
   BundleProblem problem;
   std::vector<KeyFrame*> keyframes;
   std::vector<MapPoint*> points;
+  std::vector<MapLine*> lines;
   std::vector<std::pair<KeyFrame*, MapPoint*>> observation_owner;
+  std::vector<std::pair<KeyFrame*, MapLine*>> line_observation_owner;
 };
+
+// The not-yet-collected landmarks of a local keyframe, marked.
+template <typename Landmark>
+void collect_local(const std::vector<Landmark*>& source, std::uint64_t mark,
+                   std::vector<Landmark*>& out) {
+  for (Landmark* landmark : source) {
+    if (landmark != nullptr && !landmark->is_bad() && landmark->local_ba_for_keyframe != mark) {
+      landmark->local_ba_for_keyframe = mark;
+      out.push_back(landmark);
+    }
+  }
+}
+
+// Keyframes that see local landmarks but are not local keep the gauge and the scale fixed.
+template <typename Landmark>
+void add_fixed_observers(const std::vector<Landmark*>& landmarks, std::uint64_t mark,
+                         std::unordered_map<const KeyFrame*, std::size_t>& keyframe_index,
+                         Window& window) {
+  for (const Landmark* landmark : landmarks) {
+    for (const auto& [observer, index] : landmark->observations()) {
+      if (!observer->is_bad() && observer->local_ba_for_keyframe != mark &&
+          observer->fixed_ba_for_keyframe != mark) {
+        observer->fixed_ba_for_keyframe = mark;
+        keyframe_index[observer] = window.problem.keyframes.size();
+        window.problem.keyframes.push_back({observer->id(), observer->pose(), true});
+        window.keyframes.push_back(observer);
+      }
+    }
+  }
+}
 
 Window build_window(KeyFrame& keyframe) {
   Window window;
@@ -31,38 +106,46 @@ Window build_window(KeyFrame& keyframe) {
     keyframe_index[kf] = window.problem.keyframes.size();
     window.problem.keyframes.push_back({kf->id(), kf->pose(), kf->id() == 0});
     window.keyframes.push_back(kf);
-    for (MapPoint* point : kf->landmarks()) {
-      if (point != nullptr && !point->is_bad() && point->local_ba_for_keyframe != mark) {
-        point->local_ba_for_keyframe = mark;
-        window.points.push_back(point);
-      }
-    }
+    collect_local(kf->landmarks(), mark, window.points);
+    collect_local(kf->line_landmarks(), mark, window.lines);
   }
-  // Keyframes that see local landmarks but are not local keep the gauge and the scale fixed.
+  add_fixed_observers(window.points, mark, keyframe_index, window);
+  add_fixed_observers(window.lines, mark, keyframe_index, window);
   for (MapPoint* point : window.points) {
-    for (const auto& [observer, index] : point->observations()) {
-      if (!observer->is_bad() && observer->local_ba_for_keyframe != mark &&
-          observer->fixed_ba_for_keyframe != mark) {
-        observer->fixed_ba_for_keyframe = mark;
-        keyframe_index[observer] = window.problem.keyframes.size();
-        window.problem.keyframes.push_back({observer->id(), observer->pose(), true});
-        window.keyframes.push_back(observer);
-      }
-    }
+    add_landmark_to_problem(point, keyframe_index, window.problem, &window.observation_owner);
   }
-  for (std::size_t p = 0; p < window.points.size(); ++p) {
-    MapPoint* point = window.points[p];
-    window.problem.points.push_back({point->id(), point->position(), false});
-    for (const auto& [observer, index] : point->observations()) {
-      const auto it = keyframe_index.find(observer);
-      if (it == keyframe_index.end() || observer->is_bad()) {
-        continue;
-      }
-      window.problem.observations.push_back(bundle_observation(*observer, index, it->second, p));
-      window.observation_owner.emplace_back(observer, point);
-    }
+  for (MapLine* line : window.lines) {
+    add_landmark_to_problem(line, keyframe_index, window.problem, &window.line_observation_owner);
   }
   return window;
+}
+
+template <typename Landmark>
+std::size_t remove_outliers(const std::vector<std::size_t>& outliers,
+                            const std::vector<std::pair<KeyFrame*, Landmark*>>& owners) {
+  std::size_t removed = 0;
+  for (const std::size_t o : outliers) {
+    auto [observer, landmark] = owners[o];
+    if (landmark->is_bad() || observer->is_bad()) {
+      continue;
+    }
+    forget_observation(observer, landmark);
+    ++removed;
+  }
+  return removed;
+}
+
+template <typename Landmark, typename Solved>
+void write_landmarks(Map& map, const std::vector<Landmark*>& landmarks,
+                     const std::vector<Solved>& solved) {
+  for (std::size_t i = 0; i < landmarks.size(); ++i) {
+    Landmark* landmark = landmarks[i];
+    if (!landmark->is_bad()) {
+      apply_solution(*landmark, solved[i]);
+    } else {
+      map.erase(landmark);
+    }
+  }
 }
 
 }  // namespace
@@ -80,8 +163,65 @@ BundleObservation bundle_observation(const KeyFrame& keyframe, std::size_t index
   }
   observation.measurement.inv_sigma2 =
       features.pyramid.inverse_sigma2(features.keypoints[index].octave);
+  observation.measurement.weight *= keyframe.term_weights().point;
   return observation;
 }
+
+std::optional<BundleLineObservation> bundle_observation(const KeyFrame& keyframe, std::size_t index,
+                                                        std::size_t keyframe_index,
+                                                        const MapLine* /*kind*/,
+                                                        std::size_t line_index) {
+  const double weight = keyframe.term_weights().line;
+  if (!(weight > 0.0)) {
+    return std::nullopt;
+  }
+  BundleLineObservation observation;
+  observation.keyframe_index = keyframe_index;
+  observation.line_index = line_index;
+  observation.measurement = segment_measurement(keyframe.observations().lines.features, index);
+  observation.measurement.weight = weight;
+  return observation;
+}
+
+void apply_solution(MapPoint& point, const BundlePoint& solved) {
+  point.set_position(solved.position_world);
+  point.update_normal_and_depth();
+}
+
+void apply_solution(MapLine& line, const BundleLine& solved) {
+  line.set_line(solved.line_world);  // endpoints re-fitted onto the moved line
+}
+
+template <typename Landmark>
+void add_landmark_to_problem(Landmark* landmark,
+                             const std::unordered_map<const KeyFrame*, std::size_t>& keyframe_index,
+                             BundleProblem& problem,
+                             std::vector<std::pair<KeyFrame*, Landmark*>>* owners) {
+  auto& landmarks = entries(problem, landmark);
+  const std::size_t landmark_index = landmarks.size();
+  landmarks.push_back(entry(*landmark));
+  auto& observations = observations_of(problem, landmark);
+  for (const auto& [observer, index] : landmark->observations()) {
+    const auto it = keyframe_index.find(observer);
+    if (it == keyframe_index.end() || observer->is_bad()) {
+      continue;
+    }
+    if (auto observation = observation_of(*observer, index, it->second, landmark, landmark_index)) {
+      observations.push_back(*observation);
+      if (owners != nullptr) {
+        owners->emplace_back(observer, landmark);
+      }
+    }
+  }
+}
+
+template void add_landmark_to_problem(MapPoint*,
+                                      const std::unordered_map<const KeyFrame*, std::size_t>&,
+                                      BundleProblem&,
+                                      std::vector<std::pair<KeyFrame*, MapPoint*>>*);
+template void add_landmark_to_problem(MapLine*,
+                                      const std::unordered_map<const KeyFrame*, std::size_t>&,
+                                      BundleProblem&, std::vector<std::pair<KeyFrame*, MapLine*>>*);
 
 LocalBundleAdjustmentReport adjust_local_window(Map& map, KeyFrame& keyframe,
                                                 const MappingSettings& settings,
@@ -94,11 +234,13 @@ LocalBundleAdjustmentReport adjust_local_window(Map& map, KeyFrame& keyframe,
   }
   report.keyframes = window.keyframes.size();
   report.points = window.points.size();
-  report.observations = window.problem.observations.size();
+  report.lines = window.lines.size();
+  report.observations =
+      window.problem.observations.size() + window.problem.line_observations.size();
   for (const auto& kf : window.problem.keyframes) {
     report.fixed_keyframes += kf.fixed ? 1 : 0;
   }
-  if (window.problem.observations.empty()) {
+  if (report.observations == 0) {
     return report;
   }
   BundleAdjustmentOptions options = settings.local_ba;
@@ -107,29 +249,16 @@ LocalBundleAdjustmentReport adjust_local_window(Map& map, KeyFrame& keyframe,
   report.aborted = result.aborted;
 
   const auto lock = map.write_lock();
-  for (const std::size_t o : result.outlier_observations) {
-    auto [observer, point] = window.observation_owner[o];
-    if (point->is_bad() || observer->is_bad()) {
-      continue;
-    }
-    observer->erase_landmark(point);
-    point->erase_observation(observer);
-    ++report.outliers_removed;
-  }
+  report.outliers_removed =
+      remove_outliers(result.outlier_observations, window.observation_owner) +
+      remove_outliers(result.outlier_line_observations, window.line_observation_owner);
   for (std::size_t k = 0; k < window.keyframes.size(); ++k) {
     if (!window.problem.keyframes[k].fixed && !window.keyframes[k]->is_bad()) {
       window.keyframes[k]->set_pose(window.problem.keyframes[k].T_camera_world);
     }
   }
-  for (std::size_t p = 0; p < window.points.size(); ++p) {
-    MapPoint* point = window.points[p];
-    if (!point->is_bad()) {
-      point->set_position(window.problem.points[p].position_world);
-      point->update_normal_and_depth();
-    } else {
-      map.erase_point(point);
-    }
-  }
+  write_landmarks(map, window.points, window.problem.points);
+  write_landmarks(map, window.lines, window.problem.lines);
   return report;
 }
 

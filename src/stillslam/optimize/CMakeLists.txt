@@ -5,6 +5,7 @@ target_sources(stillslam PRIVATE
   pose_optimizer.cpp
   bundle_adjuster.cpp
   pose_graph_optimizer.cpp
+  line_manifold.cpp
   line_reprojection_cost.cpp
   point_line_weights.cpp
   point_line_pose_solver.cpp)

@@ -1,10 +1,13 @@
 #include "stillslam/optimize/bundle_adjuster.hpp"
 
+#include <cmath>
 #include <memory>
 #include <string>
 
 #include <ceres/ceres.h>
 
+#include "stillslam/optimize/line_manifold.hpp"
+#include "stillslam/optimize/line_reprojection_cost.hpp"
 #include "stillslam/optimize/reprojection_cost.hpp"
 #include "stillslam/optimize/se3_manifold.hpp"
 #include "stillslam/optimize/stop_flag_callback.hpp"
@@ -13,25 +16,45 @@
 namespace stillslam {
 namespace {
 
-void validate(const BundleProblem& problem) {
-  for (std::size_t i = 0; i < problem.observations.size(); ++i) {
-    const BundleObservation& observation = problem.observations[i];
-    const std::string where = "bundle adjustment: observation " + std::to_string(i);
-    if (observation.keyframe_index >= problem.keyframes.size()) {
+std::size_t landmark_index(const BundleObservation& observation) {
+  return observation.point_index;
+}
+std::size_t landmark_index(const BundleLineObservation& observation) {
+  return observation.line_index;
+}
+
+// The checks every observation kind shares; `kind` names it in the message.
+template <typename Observation>
+void validate_observations(const std::vector<Observation>& observations, std::size_t keyframes,
+                           std::size_t landmarks, const char* kind, const char* landmark_kind) {
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const Observation& observation = observations[i];
+    const std::string where = std::string("bundle adjustment: ") + kind + " " + std::to_string(i);
+    if (observation.keyframe_index >= keyframes) {
       throw Error(where + " names keyframe index " + std::to_string(observation.keyframe_index) +
-                  " but the problem has " + std::to_string(problem.keyframes.size()) +
-                  " keyframes");
+                  " but the problem has " + std::to_string(keyframes) + " keyframes");
     }
-    if (observation.point_index >= problem.points.size()) {
-      throw Error(where + " names point index " + std::to_string(observation.point_index) +
-                  " but the problem has " + std::to_string(problem.points.size()) + " points");
-    }
-    if (observation.measurement.is_stereo() && !(problem.bf > 0.0)) {
-      throw Error(where + " is stereo-like (has u_right) but the problem's bf is " +
-                  std::to_string(problem.bf) + "; Camera.bf must be positive");
+    if (landmark_index(observation) >= landmarks) {
+      throw Error(where + " names " + landmark_kind + " index " +
+                  std::to_string(landmark_index(observation)) + " but the problem has " +
+                  std::to_string(landmarks) + " " + landmark_kind + "s");
     }
     if (!(observation.measurement.inv_sigma2 > 0.0) || !(observation.measurement.weight > 0.0)) {
       throw Error(where + " has a non-positive inv_sigma2 or weight");
+    }
+  }
+}
+
+void validate(const BundleProblem& problem) {
+  validate_observations(problem.observations, problem.keyframes.size(), problem.points.size(),
+                        "observation", "point");
+  validate_observations(problem.line_observations, problem.keyframes.size(), problem.lines.size(),
+                        "line observation", "line");
+  for (std::size_t i = 0; i < problem.observations.size(); ++i) {
+    if (problem.observations[i].measurement.is_stereo() && !(problem.bf > 0.0)) {
+      throw Error("bundle adjustment: observation " + std::to_string(i) +
+                  " is stereo-like (has u_right) but the problem's bf is " +
+                  std::to_string(problem.bf) + "; Camera.bf must be positive");
     }
   }
 }
@@ -43,6 +66,49 @@ struct PassOutcome {
   double final_cost = 0.0;
 };
 
+// Which observations of each kind take part in a pass (or passed the outlier test).
+struct ObservationSet {
+  std::vector<bool> points;
+  std::vector<bool> lines;
+};
+
+// One landmark kind's parameter blocks and what a pass needs to know of them; the solver's
+// steps over blocks are written once for both kinds.
+template <typename Block>
+struct LandmarkBlocks {
+  std::vector<Block> values;
+  std::vector<bool> fixed;
+  std::vector<bool> used;  // in the current pass
+
+  // Marks the used blocks constant when fixed, gives them the manifold (when any); returns the
+  // number of free ones.
+  int configure(ceres::Problem& problem, ceres::Manifold* manifold) {
+    int free = 0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (!used[i]) {
+        continue;
+      }
+      if (manifold != nullptr) {
+        problem.SetManifold(values[i].data(), manifold);
+      }
+      if (fixed[i]) {
+        problem.SetParameterBlockConstant(values[i].data());
+      } else {
+        ++free;
+      }
+    }
+    return free;
+  }
+
+  void add_to_ordering(ceres::ParameterBlockOrdering& ordering, int group) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (used[i]) {
+        ordering.AddElementToGroup(values[i].data(), group);
+      }
+    }
+  }
+};
+
 // Owns the parameter blocks across passes; each pass builds its own ceres::Problem over the
 // observations still active (Ceres cannot change a residual's kernel, and rebuilding is cheap
 // next to the solve).
@@ -50,77 +116,63 @@ class BundleSolver {
  public:
   BundleSolver(const BundleProblem& problem, const BundleAdjustmentOptions& options)
       : problem_(problem), options_(options), intrinsics_(problem.camera, problem.bf) {
-    poses_.reserve(problem.keyframes.size());
     for (const BundleKeyframe& keyframe : problem.keyframes) {
-      poses_.push_back(to_parameters(keyframe.T_camera_world));
+      poses_.values.push_back(to_parameters(keyframe.T_camera_world));
+      poses_.fixed.push_back(keyframe.fixed);
     }
-    points_.reserve(problem.points.size());
     for (const BundlePoint& point : problem.points) {
-      points_.push_back(point.position_world);
+      points_.values.push_back(point.position_world);
+      points_.fixed.push_back(point.fixed);
+    }
+    for (const BundleLine& line : problem.lines) {
+      lines_.values.push_back(to_parameters(line.line_world));
+      lines_.fixed.push_back(line.fixed);
     }
   }
 
-  PassOutcome run_pass(const std::vector<bool>& active, bool robust, int iterations) {
+  [[nodiscard]] ObservationSet all() const {
+    return {std::vector<bool>(problem_.observations.size(), true),
+            std::vector<bool>(problem_.line_observations.size(), true)};
+  }
+
+  PassOutcome run_pass(const ObservationSet& active, bool robust, int iterations) {
     ceres::Problem::Options problem_options;
     problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     ceres::Problem ceres_problem(problem_options);
-    std::vector<std::unique_ptr<ceres::CostFunction>> costs;
-    std::vector<std::unique_ptr<ceres::LossFunction>> losses;
-    std::vector<bool> keyframe_used(poses_.size(), false);
-    std::vector<bool> point_used(points_.size(), false);
-    for (std::size_t i = 0; i < problem_.observations.size(); ++i) {
-      if (!active[i]) {
-        continue;
-      }
-      const BundleObservation& observation = problem_.observations[i];
-      costs.push_back(make_reprojection_cost(intrinsics_, observation.measurement));
-      ceres::LossFunction* loss = nullptr;
-      if (robust) {
-        losses.push_back(make_reprojection_loss(
-            observation.measurement,
-            chi2_threshold(observation.measurement, options_.chi2_mono, options_.chi2_stereo)));
-        loss = losses.back().get();
-      }
-      ceres_problem.AddResidualBlock(costs.back().get(), loss,
-                                     poses_[observation.keyframe_index].data(),
-                                     points_[observation.point_index].data());
-      keyframe_used[observation.keyframe_index] = true;
-      point_used[observation.point_index] = true;
-    }
-    if (costs.empty()) {
+    Residuals residuals{ceres_problem, {}, {}};
+    poses_.used.assign(poses_.values.size(), false);
+    add_residuals(
+        residuals, problem_.observations, active.points, points_, robust,
+        [&](const BundleObservation& observation) {
+          return make_reprojection_cost(intrinsics_, observation.measurement);
+        },
+        [&](const BundleObservation& observation) {
+          return make_reprojection_loss(
+              observation.measurement,
+              chi2_threshold(observation.measurement, options_.chi2_mono, options_.chi2_stereo));
+        });
+    add_residuals(
+        residuals, problem_.line_observations, active.lines, lines_, robust,
+        [&](const BundleLineObservation& observation) {
+          return std::make_unique<LineBundleCost>(problem_.camera, observation.measurement);
+        },
+        [&](const BundleLineObservation& observation) {
+          return make_line_loss(observation.measurement, options_.line_huber_delta_px);
+        });
+    if (residuals.costs.empty()) {
       return {};
     }
-    int free_keyframes = 0;
-    int free_points = 0;
-    for (std::size_t k = 0; k < poses_.size(); ++k) {
-      if (!keyframe_used[k]) {
-        continue;
-      }
-      ceres_problem.SetManifold(poses_[k].data(), &manifold_);
-      if (problem_.keyframes[k].fixed) {
-        ceres_problem.SetParameterBlockConstant(poses_[k].data());
-      } else {
-        ++free_keyframes;
-      }
-    }
-    for (std::size_t p = 0; p < points_.size(); ++p) {
-      if (!point_used[p]) {
-        continue;
-      }
-      if (problem_.points[p].fixed) {
-        ceres_problem.SetParameterBlockConstant(points_[p].data());
-      } else {
-        ++free_points;
-      }
-    }
-    if (free_keyframes == 0 && free_points == 0) {
+    const int free_keyframes = poses_.configure(ceres_problem, &se3_manifold_);
+    const int free_landmarks = points_.configure(ceres_problem, nullptr) +
+                               lines_.configure(ceres_problem, &line_manifold_);
+    if (free_keyframes == 0 && free_landmarks == 0) {
       return {};
     }
 
     ceres::Solver::Options solver_options;
-    configure_linear_solver(free_keyframes, free_points, keyframe_used, point_used, solver_options);
+    configure_linear_solver(free_keyframes, free_landmarks, solver_options);
     solver_options.max_num_iterations = iterations;
     solver_options.num_threads = options_.num_threads;
     solver_options.logging_type = ceres::SILENT;
@@ -140,42 +192,98 @@ class BundleSolver {
     return outcome;
   }
 
-  // True for the observations that pass the chi-square test with the point in front.
-  [[nodiscard]] std::vector<bool> classify_inliers() const {
-    std::vector<bool> inliers(problem_.observations.size(), false);
-    for (std::size_t i = 0; i < problem_.observations.size(); ++i) {
-      const BundleObservation& observation = problem_.observations[i];
+  // True for the observations that pass the chi-square test (points also in front).
+  [[nodiscard]] ObservationSet classify_inliers() const {
+    ObservationSet inliers;
+    inliers.points = classify(problem_.observations, [&](const BundleObservation& observation) {
       const Eigen::Vector3d point_camera =
-          se3_from_parameters(poses_[observation.keyframe_index].data()) *
-          points_[observation.point_index];
+          pose(observation) * points_.values[observation.point_index];
       const std::optional<double> chi2 =
           reprojection_chi2(intrinsics_, point_camera, observation.measurement);
-      inliers[i] =
-          chi2.has_value() && *chi2 <= chi2_threshold(observation.measurement, options_.chi2_mono,
-                                                      options_.chi2_stereo);
-    }
+      return chi2.has_value() && *chi2 <= chi2_threshold(observation.measurement,
+                                                         options_.chi2_mono, options_.chi2_stereo);
+    });
+    inliers.lines =
+        classify(problem_.line_observations, [&](const BundleLineObservation& observation) {
+          const double chi2 =
+              line_chi2(problem_.camera, pose(observation),
+                        line_from_parameters(lines_.values[observation.line_index].data()),
+                        observation.measurement);
+          return std::isfinite(chi2) && chi2 <= options_.chi2_line;
+        });
     return inliers;
   }
 
   void write_back(BundleProblem& problem) const {
-    for (std::size_t k = 0; k < poses_.size(); ++k) {
+    for (std::size_t k = 0; k < poses_.values.size(); ++k) {
       if (!problem.keyframes[k].fixed) {
-        problem.keyframes[k].T_camera_world = se3_from_parameters(poses_[k].data());
+        problem.keyframes[k].T_camera_world = se3_from_parameters(poses_.values[k].data());
       }
     }
-    for (std::size_t p = 0; p < points_.size(); ++p) {
+    for (std::size_t p = 0; p < points_.values.size(); ++p) {
       if (!problem.points[p].fixed) {
-        problem.points[p].position_world = points_[p];
+        problem.points[p].position_world = points_.values[p];
+      }
+    }
+    for (std::size_t l = 0; l < lines_.values.size(); ++l) {
+      if (!problem.lines[l].fixed) {
+        problem.lines[l].line_world = line_from_parameters(lines_.values[l].data());
       }
     }
   }
 
  private:
-  void configure_linear_solver(int free_keyframes, int free_points,
-                               const std::vector<bool>& keyframe_used,
-                               const std::vector<bool>& point_used,
+  struct Residuals {
+    ceres::Problem& problem;
+    std::vector<std::unique_ptr<ceres::CostFunction>> costs;
+    std::vector<std::unique_ptr<ceres::LossFunction>> losses;
+  };
+
+  // One residual per active observation of one landmark kind, on its keyframe's pose and its
+  // landmark; marks the blocks used.
+  template <typename Observation, typename Block, typename MakeCost, typename MakeLoss>
+  void add_residuals(Residuals& residuals, const std::vector<Observation>& observations,
+                     const std::vector<bool>& active, LandmarkBlocks<Block>& landmarks, bool robust,
+                     MakeCost make_cost, MakeLoss make_loss) {
+    landmarks.used.assign(landmarks.values.size(), false);
+    for (std::size_t i = 0; i < observations.size(); ++i) {
+      if (!active[i]) {
+        continue;
+      }
+      const Observation& observation = observations[i];
+      residuals.costs.push_back(make_cost(observation));
+      ceres::LossFunction* loss = nullptr;
+      if (robust) {
+        residuals.losses.push_back(make_loss(observation));
+        loss = residuals.losses.back().get();
+      }
+      const std::size_t landmark = landmark_index(observation);
+      residuals.problem.AddResidualBlock(residuals.costs.back().get(), loss,
+                                         poses_.values[observation.keyframe_index].data(),
+                                         landmarks.values[landmark].data());
+      poses_.used[observation.keyframe_index] = true;
+      landmarks.used[landmark] = true;
+    }
+  }
+
+  template <typename Observation, typename IsInlier>
+  static std::vector<bool> classify(const std::vector<Observation>& observations,
+                                    IsInlier is_inlier) {
+    std::vector<bool> inliers(observations.size(), false);
+    for (std::size_t i = 0; i < observations.size(); ++i) {
+      inliers[i] = is_inlier(observations[i]);
+    }
+    return inliers;
+  }
+
+  template <typename Observation>
+  [[nodiscard]] SE3 pose(const Observation& observation) const {
+    return se3_from_parameters(poses_.values[observation.keyframe_index].data());
+  }
+
+  void configure_linear_solver(int free_keyframes, int free_landmarks,
                                ceres::Solver::Options& solver_options) {
-    if (free_keyframes == 0 || free_points == 0) {
+    if (free_keyframes == 0 || free_landmarks == 0) {
       // Nothing to eliminate (or nothing left after elimination): a plain sparse solve.
       solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
       return;
@@ -184,31 +292,37 @@ class BundleSolver {
                        (options_.linear_solver == BundleLinearSolver::automatic &&
                         free_keyframes <= options_.dense_schur_max_keyframes);
     solver_options.linear_solver_type = dense ? ceres::DENSE_SCHUR : ceres::SPARSE_SCHUR;
-    // Points first (eliminated), then poses: the reduced camera system is 6 x keyframes.
+    // Landmarks of both kinds first (eliminated; no residual links two of them), then poses:
+    // the reduced camera system is 6 x keyframes.
     auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
-    for (std::size_t p = 0; p < points_.size(); ++p) {
-      if (point_used[p]) {
-        ordering->AddElementToGroup(points_[p].data(), 0);
-      }
-    }
-    for (std::size_t k = 0; k < poses_.size(); ++k) {
-      if (keyframe_used[k]) {
-        ordering->AddElementToGroup(poses_[k].data(), 1);
-      }
-    }
+    points_.add_to_ordering(*ordering, 0);
+    lines_.add_to_ordering(*ordering, 0);
+    poses_.add_to_ordering(*ordering, 1);
     solver_options.linear_solver_ordering = ordering;
   }
 
   const BundleProblem& problem_;
   const BundleAdjustmentOptions& options_;
   ProjectionIntrinsics intrinsics_;
-  Se3Manifold manifold_;
-  std::vector<Se3Parameters> poses_;
-  std::vector<Eigen::Vector3d> points_;
+  Se3Manifold se3_manifold_;
+  OrthonormalLineManifold line_manifold_;
+  LandmarkBlocks<Se3Parameters> poses_;
+  LandmarkBlocks<Eigen::Vector3d> points_;
+  LandmarkBlocks<LineParameters> lines_;
 };
 
 bool stop_requested(const BundleAdjustmentOptions& options) {
   return options.stop_flag != nullptr && options.stop_flag->load(std::memory_order_relaxed);
+}
+
+std::vector<std::size_t> failed(const std::vector<bool>& inliers) {
+  std::vector<std::size_t> indices;
+  for (std::size_t i = 0; i < inliers.size(); ++i) {
+    if (!inliers[i]) {
+      indices.push_back(i);
+    }
+  }
+  return indices;
 }
 
 }  // namespace
@@ -219,8 +333,7 @@ BundleAdjustmentResult bundle_adjust(BundleProblem& problem,
   BundleSolver solver(problem, options);
   BundleAdjustmentResult result;
 
-  const std::vector<bool> all(problem.observations.size(), true);
-  const PassOutcome first = solver.run_pass(all, true, options.first_pass_iterations);
+  const PassOutcome first = solver.run_pass(solver.all(), true, options.first_pass_iterations);
   result.iterations = first.iterations;
   result.aborted = first.aborted || stop_requested(options);
   result.initial_cost = first.initial_cost;
@@ -234,12 +347,9 @@ BundleAdjustmentResult bundle_adjust(BundleProblem& problem,
     result.final_cost = second.final_cost;
   }
 
-  const std::vector<bool> inliers = solver.classify_inliers();
-  for (std::size_t i = 0; i < inliers.size(); ++i) {
-    if (!inliers[i]) {
-      result.outlier_observations.push_back(i);
-    }
-  }
+  const ObservationSet inliers = solver.classify_inliers();
+  result.outlier_observations = failed(inliers.points);
+  result.outlier_line_observations = failed(inliers.lines);
   solver.write_back(problem);
   return result;
 }

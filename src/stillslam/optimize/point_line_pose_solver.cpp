@@ -73,11 +73,7 @@ SE3 solve_round(const SE3& initial, const PinholeCamera& camera, double bf,
 
 double line_chi2(const PinholeCamera& camera, const SE3& T_camera_world,
                  const LineObservation& observation) {
-  const PluckerLine line_camera = observation.line_world.transformed(T_camera_world);
-  const Eigen::Vector3d image_line = project_line(camera, line_camera);
-  const Eigen::Vector2d error = endpoint_line_distances(image_line, observation.measurement.start,
-                                                        observation.measurement.end);
-  return observation.measurement.inv_sigma2 * error.squaredNorm();
+  return line_chi2(camera, T_camera_world, observation.line_world, observation.measurement);
 }
 
 PointLinePoseResult optimize_pose_points_lines(const SE3& initial_T_camera_world,

@@ -79,6 +79,11 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       slam.tracking.max_frame_gap_s = settings.run.max_frame_gap_s;
       slam.tracking.stereo = settings.stereo.matcher;
       slam.tracking.lines = settings.lines;
+      // Eq 10's delta on the line terms of every bundle adjustment, as in the pose solve.
+      for (BundleAdjustmentOptions* ba :
+           {&slam.mapping.local_ba, &slam.mapping.final_ba, &slam.loop.global_ba}) {
+        ba->line_huber_delta_px = settings.lines.weights.huber_delta_px;
+      }
       slam.tracking.monocular_initializer = settings.monocular_initializer;
       if (sensor == SensorKind::monocular) {
         slam.tracking = with_monocular_defaults(std::move(slam.tracking));

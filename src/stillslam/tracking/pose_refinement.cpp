@@ -1,7 +1,5 @@
 #include "stillslam/tracking/pose_refinement.hpp"
 
-#include <cmath>
-
 #include "stillslam/map/map_line.hpp"
 #include "stillslam/map/map_point.hpp"
 #include "stillslam/optimize/point_line_pose_solver.hpp"
@@ -9,9 +7,7 @@
 namespace stillslam {
 namespace {
 
-// The frame's matched segments as observations of their map lines. An endpoint distance on
-// LSD octave k is measured on an image reduced 2^k times (Lines' default pyramid): sigma grows
-// with it. FLD segments are all on octave 0.
+// The frame's matched segments as observations of their map lines.
 std::vector<LineObservation> line_observations(const Frame& frame,
                                                std::vector<std::size_t>& segment_of) {
   const LineFeatures& features = frame.observations().lines.features;
@@ -23,10 +19,7 @@ std::vector<LineObservation> line_observations(const Frame& frame,
     }
     LineObservation observation;
     observation.line_world = line->line();
-    observation.measurement.start = features.segments[i].start;
-    observation.measurement.end = features.segments[i].end;
-    const double scale = std::pow(2.0, features.keylines[i].octave);
-    observation.measurement.inv_sigma2 = 1.0 / (scale * scale);
+    observation.measurement = segment_measurement(features, i);
     observation.is_outlier = frame.line_outliers[i];
     observations.push_back(observation);
     segment_of.push_back(i);
@@ -83,6 +76,10 @@ int refine_frame_pose(Frame& frame, const PoseOptimizerSettings& settings,
   }
   std::vector<std::size_t> segment_of;
   std::vector<LineObservation> lines = line_observations(frame, segment_of);
+  if (frame.observations().lines.size() > 0) {
+    // The weights this image's terms get (also in BA, through its keyframe); points only: {1, 0}.
+    frame.term_weights = line_terms.weights;
+  }
   int inliers = 0;
   if (lines.empty()) {
     const PoseOptimizationResult result =
