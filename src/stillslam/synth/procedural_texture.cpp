@@ -240,6 +240,21 @@ cv::Mat generate_plain_texture(const ProceduralTextureSpec& spec) {
   for (int i = 0; i < along_v; ++i) {
     band(false);
   }
+  // A few small richly textured patches (posters, notices): one per 3 m^2 of surface, none on
+  // faces under 3 m^2 (boxes). They hold the only clusters of corners, so points see a few
+  // dozen keypoints in a view where the bands and edges give lines.
+  const int posters = static_cast<int>(spec.width * spec.height / 3.0);
+  for (int i = 0; i < posters; ++i) {
+    const ProceduralTextureSpec poster{random.uniform(0.25, 0.4), random.uniform(0.2, 0.3),
+                                       spec.texel_size, derive_key(spec.key, 2 + i)};
+    const cv::Mat patch = generate_procedural_texture(poster);
+    if (patch.cols >= size.width || patch.rows >= size.height) {
+      continue;
+    }
+    const int x = random.uniform_int(0, size.width - patch.cols - 1);
+    const int y = random.uniform_int(0, size.height - patch.rows - 1);
+    patch.copyTo(image(cv::Rect(x, y, patch.cols, patch.rows)));
+  }
   return image;
 }
 

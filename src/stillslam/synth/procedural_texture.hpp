@@ -24,8 +24,9 @@ cv::Mat generate_procedural_texture(const ProceduralTextureSpec& spec);
 // A weakly textured surface with strong straight edges (the weak_texture scenario): one flat
 // colour with faint, smooth shading (a few grey levels, below any FAST threshold), crossed by
 // a few bold dark bands that run the whole length or height of the surface, like skirting,
-// rails and panel joints. Corners exist only where bands cross or meet the surface's border.
-// Same size and layout as generate_procedural_texture.
+// rails and panel joints, and, on surfaces of 3 m^2 or more, one small richly textured patch
+// (a poster) per 3 m^2. Elsewhere corners exist only where bands cross or meet the surface's
+// border. Same size and layout as generate_procedural_texture.
 cv::Mat generate_plain_texture(const ProceduralTextureSpec& spec);
 
 }  // namespace stillslam::synth

@@ -220,7 +220,7 @@ Scene Scene::build(const SynthSettings& settings, const RoomLayout& layout) {
     for (int face = 0; face < solids[index].face_count(); ++face) {
       jobs.push_back({solids[index].face_size(face),
                       derive_key(derive_key(settings.seed, kTextureStream), index * 16 + face),
-                      plain_room && solids[index].kind == SolidKind::room});
+                      plain_room && !solids[index].dynamic});
     }
   }
   std::vector<MipmappedTexture> textures(jobs.size());

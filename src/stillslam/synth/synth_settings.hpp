@@ -14,9 +14,11 @@ enum class SynthScenario {
   static_scene,  // "static": nothing moves but the camera
   dynamic,       // "dynamic": people-like cylinders and a cart walk across the view
   loop,          // "loop": static room, the camera circles it once and revisits its start
-  // "weak_texture": the dynamic scenario's movers in a room whose walls, floor and ceiling are
-  // plain with a few bold straight bands (generate_plain_texture): few corners, strong lines.
-  // The static boxes keep their rich texture, so the map can start and relocalise there.
+  // "weak_texture": the dynamic scenario's movers in a room whose every static surface (walls,
+  // floor, ceiling and boxes) is plain with a few bold straight bands (generate_plain_texture):
+  // few corners, strong lines; the walls, floor and ceiling carry a few small textured posters,
+  // the only clusters of corners. (Earlier the boxes kept their rich texture, and points tracked
+  // as well as lines.)
   weak_texture,
   // "crowd": the dynamic scenario's movers and three more people crossing the room on lanes
   // between the camera's region and the boxes, 0.3..2 m in front of it: movers fill a large
