@@ -152,7 +152,7 @@ TEST(OrthonormalLine, UpdateKeepsThePluckerConstraintAndAZeroStepChangesNothing)
   }
 }
 
-TEST(OrthonormalLine, TheUpdateIsMinimalItsFourDirectionsMoveTheLineIndependently) {
+TEST(OrthonormalLine, TheUpdateIsMinimalAndItsJacobianIsTheClosedForm) {
   // d(Plücker line, |v| = 1) / d(delta) at delta = 0 has rank 4: no update direction is wasted
   // and the four span the line's degrees of freedom.
   std::mt19937 rng(6);
@@ -169,6 +169,11 @@ TEST(OrthonormalLine, TheUpdateIsMinimalItsFourDirectionsMoveTheLineIndependentl
     }
     const Eigen::JacobiSVD<Eigen::Matrix<double, 6, 4>> svd(jacobian);
     EXPECT_GT(svd.singularValues()(3), 1e-3 * svd.singularValues()(0));
+    // The closed form the line manifold gives Ceres is this derivative.
+    EXPECT_LT((line.plucker_jacobian() - jacobian).norm(), 1e-6 * (1.0 + jacobian.norm()));
+    // minus undoes a small plus.
+    const Vector4d step(0.03, -0.02, 0.05, -0.04);
+    EXPECT_LT((line.minus(line.plus(step)) - step).norm(), 1e-9);
   }
 }
 
@@ -179,6 +184,26 @@ TEST(OrthonormalLine, LineThroughTheOriginHasAValidRepresentation) {
   const PluckerLine back = orthonormal.to_plucker();
   EXPECT_NEAR(back.moment().norm(), 0.0, kTolerance);
   EXPECT_TRUE(back.direction().isApprox(Eigen::Vector3d(1, 2, 3).normalized(), kTolerance));
+}
+
+TEST(LineSegment3d, ProjectedOntoAMovedLineKeepsItsEndpointsClosestToTheOldOnes) {
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 20; ++trial) {
+    const LineSegment3d segment{random_point(rng), random_point(rng)};
+    const PluckerLine moved = PluckerLine::through(random_point(rng), random_point(rng));
+    const LineSegment3d refitted = segment.projected_onto(moved);
+    EXPECT_NEAR(moved.distance_to(refitted.start), 0.0, kTolerance);
+    EXPECT_NEAR(moved.distance_to(refitted.end), 0.0, kTolerance);
+    // Closest: the offset from the old endpoint is perpendicular to the line.
+    const Eigen::Vector3d direction = moved.direction().normalized();
+    EXPECT_NEAR((segment.start - refitted.start).dot(direction), 0.0, kTolerance);
+    EXPECT_NEAR((segment.end - refitted.end).dot(direction), 0.0, kTolerance);
+  }
+  // Onto its own line the segment stays where it is.
+  const LineSegment3d segment{random_point(rng), random_point(rng)};
+  const LineSegment3d same = segment.projected_onto(segment.line());
+  EXPECT_TRUE(same.start.isApprox(segment.start, kTolerance));
+  EXPECT_TRUE(same.end.isApprox(segment.end, kTolerance));
 }
 
 }  // namespace

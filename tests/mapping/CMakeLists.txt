@@ -1,2 +1,2 @@
-stillslam_add_test(mapping_tests unit global_bundle_adjustment_test.cpp
+stillslam_add_test(mapping_tests unit global_bundle_adjustment_test.cpp local_bundle_adjustment_test.cpp
                    THREADS "GlobalBundleAdjustment.*")

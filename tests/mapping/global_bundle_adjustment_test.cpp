@@ -9,91 +9,16 @@
 #include <memory>
 #include <vector>
 
+#include "mapping/wall_map.hpp"
 #include "stillslam/geometry/so3.hpp"
 #include "stillslam/loop/background_global_adjustment.hpp"
 
 namespace stillslam {
 namespace {
 
-constexpr double kBf = 40.0;
-
-// Landmarks on a wavy wall 3 m ahead of the first camera.
-std::vector<Eigen::Vector3d> wall_points() {
-  std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i < 10; ++i) {
-    for (int j = 0; j < 8; ++j) {
-      const double x = -1.2 + 0.25 * i;
-      const double y = -0.8 + 0.22 * j;
-      points.emplace_back(x, y, 3.0 + 0.2 * std::sin(3.0 * x) + 0.1 * y);
-    }
-  }
-  return points;
-}
-
-// A frame at `pose_cw` measuring every point exactly (RGB-D: pixel, depth, virtual right u).
-Frame measuring_frame(std::uint64_t id, const SE3& pose_cw,
-                      const std::vector<Eigen::Vector3d>& world,
-                      const std::shared_ptr<const CameraRig>& rig) {
-  FeatureObservations observations;
-  for (const Eigen::Vector3d& point : world) {
-    const Eigen::Vector3d in_camera = pose_cw * point;
-    const Eigen::Vector2d pixel = rig->camera.project(in_camera);
-    const cv::KeyPoint keypoint(static_cast<float>(pixel.x()), static_cast<float>(pixel.y()), 31.0F,
-                                0.0F, 0.0F, 0);
-    observations.features.keypoints.push_back(keypoint);
-    observations.features.undistorted.push_back(keypoint.pt);
-    observations.depth.push_back(static_cast<float>(in_camera.z()));
-    observations.u_right.push_back(static_cast<float>(pixel.x() - kBf / in_camera.z()));
-  }
-  observations.features.descriptors = cv::Mat::zeros(static_cast<int>(world.size()), 32, CV_8U);
-  Frame frame(id, static_cast<double>(id), rig, std::move(observations));
-  frame.set_pose(pose_cw);
-  return frame;
-}
-
-struct WallMap {
-  Map map;
-  std::shared_ptr<CameraRig> rig = std::make_shared<CameraRig>();
-  std::vector<Eigen::Vector3d> world = wall_points();
-  std::vector<SE3> true_poses;  // T_camera_world of each keyframe
-  std::vector<KeyFrame*> keyframes;
-  std::vector<MapPoint*> points;
-};
-
-// Four keyframes in a chain (each the parent of the next) that all see every landmark, with the
-// keyframes after the first and every landmark moved off their measurements.
-std::unique_ptr<WallMap> disturbed_wall_map() {
-  auto wall = std::make_unique<WallMap>();
-  wall->rig->camera = PinholeCamera(500, 500, 320, 240, 640, 480);
-  wall->rig->bf = kBf;
-  for (int k = 0; k < 4; ++k) {
-    const SE3 pose_wc(so3_exp(Eigen::Vector3d(0.0, 0.03 * k, 0.0)),
-                      Eigen::Vector3d(0.15 * k, 0.0, 0.05 * k));
-    wall->true_poses.push_back(pose_wc.inverse());
-    KeyFrame* keyframe = wall->map.create_keyframe(measuring_frame(
-        static_cast<std::uint64_t>(k), wall->true_poses.back(), wall->world, wall->rig));
-    if (k > 0) {
-      keyframe->change_parent(wall->keyframes.back());
-    }
-    wall->keyframes.push_back(keyframe);
-  }
-  for (std::size_t p = 0; p < wall->world.size(); ++p) {
-    const double wiggle = 0.03 * std::sin(1.7 * static_cast<double>(p));
-    MapPoint* point = wall->map.create_point(
-        wall->world[p] + Eigen::Vector3d(wiggle, -wiggle, 2.0 * wiggle), wall->keyframes[0], 0);
-    for (KeyFrame* keyframe : wall->keyframes) {
-      point->add_observation(keyframe, p);
-      keyframe->set_landmark(p, point);
-    }
-    wall->points.push_back(point);
-  }
-  for (int k = 1; k < 4; ++k) {
-    const SE3 nudge(so3_exp(Eigen::Vector3d(0.004 * k, -0.003, 0.002)),
-                    Eigen::Vector3d(0.02, -0.015 * k, 0.01));
-    wall->keyframes[k]->set_pose(nudge * wall->true_poses[k]);
-  }
-  return wall;
-}
+using test::disturbed_wall_map;
+using test::measuring_frame;
+using test::WallMap;
 
 // One robust pass, long enough to converge on this small map.
 BundleAdjustmentOptions converging_options() {
