@@ -64,6 +64,18 @@ TEST_F(SlamSequences, StaticRoomIsTrackedToMillimetres) {
   EXPECT_LE(result["metrics"]["ate"]["rmse"].get<double>(), 0.005);
 }
 
+// Lines on (FLD, in tracking and in every bundle adjustment): the static room is still tracked on
+// every frame to the points-only test's bound, and the map holds line landmarks.
+TEST_F(SlamSequences, StaticRoomWithLinesIsTrackedToMillimetres) {
+  const auto result = run(path("static"), "static-lines-run",
+                          std::string(kNoDetector) +
+                              " --max-frames 150 --set Lines.enabled=1 --set Lines.detector=fld");
+  EXPECT_EQ(result["stats"]["summary"]["tracked"], 150);
+  EXPECT_EQ(result["stats"]["summary"]["lost"], 0);
+  EXPECT_GT(result["stats"]["summary"]["tracker"]["line_landmarks"].get<double>(), 0);
+  EXPECT_LE(result["metrics"]["ate"]["rmse"].get<double>(), 0.005);
+}
+
 void expect_identical_runs(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(read_text(a / "trajectory.txt"), read_text(b / "trajectory.txt"));
   EXPECT_EQ(read_text(a / "keyframes.txt"), read_text(b / "keyframes.txt"));
