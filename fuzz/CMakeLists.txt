@@ -24,6 +24,7 @@ add_library(stillslam_parsers STATIC
   ${src}/settings/monocular_setting_keys.cpp
   ${src}/settings/dense_setting_keys.cpp
   ${src}/settings/viewer_setting_keys.cpp
+  ${src}/settings/report_setting_keys.cpp
   ${src}/semantics/coco_classes.cpp
   ${src}/io/tum_file_list.cpp
   ${src}/io/trajectory_io.cpp
