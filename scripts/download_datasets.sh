@@ -27,7 +27,7 @@ archive=""
 mode=download
 wanted=()
 
-usage() { sed -n '2,21p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "download_datasets.sh: $*" >&2; exit 1; }
 
 while [[ $# -gt 0 ]]; do
