@@ -27,6 +27,7 @@
 #include "stillslam/io/trajectory_io.hpp"
 #include "stillslam/semantics/detection_provider.hpp"
 #include "stillslam/settings/settings.hpp"
+#include "stillslam/system/run_dataset.hpp"
 
 namespace {
 
@@ -116,9 +117,7 @@ int main(int argc, char** argv) {
   Settings settings = load_settings(dataset_dir / "orbslam_settings.yaml").settings;
   const RgbdDataset dataset = RgbdDataset::open_tum(dataset_dir);
   const Trajectory trajectory = read_tum_trajectory(trajectory_file);
-  const RgbdImageExpectations expect{
-      settings.camera.camera.width(), settings.camera.camera.height(),
-      settings.depth.depth_map_factor, settings.camera.colour_order_rgb};
+  const RgbdImageExpectations expect = rgbd_image_expectations(settings);
   if (last == 0 || last >= dataset.size()) {
     last = dataset.size() - 1;
   }

@@ -26,6 +26,7 @@
 #include "stillslam/io/frame_prefetcher.hpp"
 #include "stillslam/settings/settings.hpp"
 #include "stillslam/system.hpp"
+#include "stillslam/system/run_dataset.hpp"
 #include "stillslam/util/atomic_file.hpp"
 #include "stillslam/util/error.hpp"
 #include "stillslam/util/process_memory.hpp"
@@ -91,9 +92,7 @@ int soak(const Options& options) {
   SettingsLoadResult loaded = load_settings(settings_file);
   apply_overrides(loaded.settings, overrides);
   const Settings& settings = loaded.settings;
-  const RgbdImageExpectations expect{
-      settings.camera.camera.width(), settings.camera.camera.height(),
-      settings.depth.depth_map_factor, settings.camera.colour_order_rgb};
+  const RgbdImageExpectations expect = rgbd_image_expectations(settings);
   SystemOptions system_options;  // not deterministic: the real-time, threaded system
   system_options.overrides = overrides;
   System slam(settings_file, system_options);

@@ -5,13 +5,9 @@
 #include "stillslam/settings/setting_key_builders.hpp"
 
 namespace stillslam {
-namespace {
-
-using namespace setting_keys;  // NOLINT(google-build-using-namespace): the table's vocabulary
-
-}  // namespace
 
 std::vector<SettingKey> line_setting_keys() {
+  using namespace setting_keys;  // NOLINT(google-build-using-namespace): the table's vocabulary
   std::vector<SettingKey> keys;
   keys.push_back(flag_key(
       "Lines.enabled",
