@@ -46,6 +46,8 @@ struct TrackedFrame {
   TrackingState state = TrackingState::not_initialised;
   std::optional<SE3> camera_to_world;  // T_world_camera, when the frame was tracked
   bool keyframe = false;               // the frame became a keyframe
+  // Map landmarks (points and lines) its final pose solve kept (ORB-SLAM2's tracked map points).
+  std::optional<int> inliers;
 };
 
 class System {

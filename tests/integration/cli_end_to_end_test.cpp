@@ -87,6 +87,13 @@ TEST_F(CliEndToEnd, RunWritesTrajectoryStatsAndMetrics) {
   EXPECT_TRUE(stats["frames"][10]["timings_ms"].contains("features"));
   EXPECT_TRUE(stats["frames"][10]["timings_ms"].contains("tracking"));
   EXPECT_TRUE(stats["frames"][10]["timings_ms"].contains("load"));
+  // Every tracked frame passed the local-map test, so it kept at least its 30 inliers
+  // (TrackingSettings::min_local_map_inliers, ORB-SLAM2's figure; the first frame counts the
+  // landmarks it made).
+  ASSERT_TRUE(stats["summary"]["inliers"].is_object()) << stats["summary"].dump();
+  EXPECT_EQ(stats["summary"]["inliers"]["frames"], 150);
+  EXPECT_GE(stats["summary"]["inliers"]["min"].get<double>(), 30.0);
+  EXPECT_GE(stats["frames"][10]["inliers"].get<int>(), 30);
   EXPECT_EQ(stats["run"]["tracker"], "slam");
   EXPECT_EQ(stats["settings"]["DepthMapFactor"], "5000");
   const auto metrics = read_json(out / "metrics.json");
@@ -103,6 +110,7 @@ TEST_F(CliEndToEnd, OdometryBaselineRunsOnTheSameData) {
   EXPECT_EQ(stats["run"]["tracker"], "rgbd-odometry");
   EXPECT_TRUE(stats["frames"][10]["timings_ms"].contains("odometry"));
   EXPECT_EQ(stats["summary"]["tracked"], 150);
+  EXPECT_TRUE(stats["summary"]["inliers"].is_null()) << "dense odometry matches no landmarks";
   // Dense odometry on a noise-free synthetic room over 5 s drifts by centimetres, not more.
   EXPECT_LT(read_json(scratch("odometry") / "metrics.json")["ate"]["rmse"].get<double>(), 0.05);
 }

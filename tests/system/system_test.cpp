@@ -73,6 +73,9 @@ TEST_F(SystemApi, TracksSyntheticFramesToTheGroundTruth) {
         slam.track_rgbd(frames_[i].colour, frames_[i].depth, sequence_->timestamp(i));
     ASSERT_EQ(tracked.state, TrackingState::ok) << "frame " << i;
     ASSERT_TRUE(tracked.camera_to_world.has_value()) << "frame " << i;
+    // A tracked frame passed the local-map test: at least its 30 inliers.
+    ASSERT_TRUE(tracked.inliers.has_value()) << "frame " << i;
+    EXPECT_GE(*tracked.inliers, 30) << "frame " << i;
     if (i == 0) {
       EXPECT_TRUE(tracked.keyframe) << "the first frame starts the map";
     }

@@ -55,6 +55,9 @@ struct TrackingResult {
   std::optional<SE3> pose;  // T_world_camera, when the tracker has one for this frame
   bool is_keyframe = false;
   int features = 0;  // features (or valid pixels) the tracker used
+  // Map landmarks (points and lines) the frame's final pose solve kept, when the tracker tracks
+  // against a map: how well a frame was tracked, beyond ok or lost.
+  std::optional<int> inliers;
   std::vector<StageTime> stage_times;
   std::optional<KeypointRejection> rejection;    // when the tracker rejects dynamic keypoints
   std::optional<EnhancementReport> enhancement;  // when the tracker measures blur

@@ -90,6 +90,9 @@ nlohmann::json frame_record_json(const FrameRecord& frame) {
                           {"keyframe", frame.is_keyframe},
                           {"features", frame.features},
                           {"timings_ms", timings}};
+  if (frame.inliers) {
+    entry["inliers"] = *frame.inliers;
+  }
   if (frame.enhancement) {
     entry["enhance"] = {{"blur", frame.enhancement->blur},
                         {"blur_horizontal", frame.enhancement->blur_horizontal},
@@ -175,6 +178,24 @@ nlohmann::json RunStatistics::enhancement_json() const {
   return {{"frames_enhanced", enhanced}, {"blur", to_json(summarise(std::move(blur)))}};
 }
 
+nlohmann::json RunStatistics::inliers_json() const {
+  std::vector<double> inliers;
+  for (const auto& frame : frames_) {
+    if (frame.inliers && frame.state == TrackingState::ok) {
+      inliers.push_back(*frame.inliers);
+    }
+  }
+  if (inliers.empty()) {
+    return nullptr;
+  }
+  const double fewest = *std::min_element(inliers.begin(), inliers.end());
+  const TimingSummary summary = summarise(std::move(inliers));
+  return {{"frames", summary.count},
+          {"mean", summary.mean},
+          {"median", summary.median},
+          {"min", fewest}};
+}
+
 nlohmann::json RunStatistics::summary_json() const {
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [stage, summary] : stage_summaries()) {
@@ -192,6 +213,7 @@ nlohmann::json RunStatistics::summary_json() const {
           {"wall_s", wall_seconds_},
           {"fps", fps},
           {"stage_ms", stages},
+          {"inliers", inliers_json()},
           {"dynamics", dynamics_json()},
           {"enhance", enhancement_json()}};
 }

@@ -19,6 +19,7 @@ struct FrameRecord {
   TrackingState state = TrackingState::not_initialised;
   bool is_keyframe = false;
   int features = 0;
+  std::optional<int> inliers;          // landmarks the final pose solve kept, when tracked on a map
   std::vector<StageTime> stage_times;  // includes "load" and "track_total"
   // Dynamic-feature rejection, when the tracker does it: keypoints rejected, objects seen, and
   // against ground-truth masks when the sequence has them.
@@ -66,6 +67,8 @@ class RunStatistics {
   // Blur over the run (median, p95, ...) and how many frames were deblurred; null when the
   // tracker measures no blur.
   [[nodiscard]] nlohmann::json enhancement_json() const;
+  // The tracked frames' pose-solve inliers (median, fewest): null when the tracker counts none.
+  [[nodiscard]] nlohmann::json inliers_json() const;
   // The skipped frames: index, timestamp, the bad file and what is wrong with it.
   [[nodiscard]] nlohmann::json skipped_json() const;
   [[nodiscard]] nlohmann::json summary_json() const;

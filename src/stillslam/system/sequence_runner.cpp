@@ -63,6 +63,7 @@ RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
     record.state = result.state;
     record.is_keyframe = result.is_keyframe;
     record.features = result.features;
+    record.inliers = result.inliers;
     record.lines = result.lines;
     record.stage_times.push_back({"load", load_ms});
     for (auto& stage_time : result.stage_times) {

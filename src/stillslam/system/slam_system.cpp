@@ -203,6 +203,7 @@ class SlamSystem::Impl {
       result.stage_times.push_back({"tracking", tracking_ms});
     }
     result.state = outcome.state;
+    result.inliers = outcome.inliers;
     result.is_keyframe = outcome.new_keyframe != nullptr;
     if (result.is_keyframe && settings_.keep_keyframe_masks) {
       // Every moving region, whether or not the frame counts as dynamic (eq. 3): what the

@@ -103,7 +103,7 @@ class System::Impl {
     if (result.pose) {
       tracked_.push_back({timestamp, *result.pose});
     }
-    return {result.state, result.pose, result.is_keyframe};
+    return {result.state, result.pose, result.is_keyframe, result.inliers};
   }
 
   Trajectory trajectory() const {
