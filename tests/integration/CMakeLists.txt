@@ -2,7 +2,7 @@
 # (SetUpTestSuite) instead of once per discovered test.
 add_executable(integration_tests bench_test.cpp cli_end_to_end_test.cpp dense_map_run_test.cpp
                                  enhance_test.cpp fault_test.cpp map_persistence_test.cpp mono_test.cpp
-                                 multi_session_test.cpp report_test.cpp
+                                 map_growth_test.cpp multi_session_test.cpp report_test.cpp
                                  slam_test.cpp stereo_test.cpp viewer_test.cpp)
 target_link_libraries(integration_tests PRIVATE stillslam stillslam_test_support stillslam_warnings
                                                 GTest::gtest GTest::gtest_main)
