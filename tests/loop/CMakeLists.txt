@@ -6,4 +6,5 @@ stillslam_add_test(loop_tests unit
   vocabulary_transform_test.cpp
   vocabulary_file_test.cpp
   vocabulary_images_test.cpp
-  vocabulary_real_frames_test.cpp)
+  vocabulary_real_frames_test.cpp
+  map_merger_test.cpp)
