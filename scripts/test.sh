@@ -23,7 +23,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 "$root/scripts/fuzz.sh" 90
 
 "$root/scripts/build.sh" release
-ctest --test-dir "$root/build" -L integration --output-on-failure
+ctest --test-dir "$root/build" -L integration --output-on-failure -j 2
 
 "$root/scripts/test_without_shared.sh"
 
