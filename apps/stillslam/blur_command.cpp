@@ -51,7 +51,11 @@ void add_blur_command(CLI::App& app) {
         BlurredSequenceSettings{args->exposure_ms * 1e-3, args->samples}, args->out);
     std::cout << report.frames << " frames written to " << args->out.string() << ", "
               << report.blurred << " blurred over " << args->exposure_ms << " ms ("
-              << report.frames - report.blurred << " outside the ground truth left sharp)\n";
+              << report.frames - report.blurred << " outside the ground truth left sharp)";
+    if (report.masks > 0) {
+      std::cout << "; its " << report.masks << " ground-truth masks listed in masks.txt";
+    }
+    std::cout << '\n';
   });
 }
 

@@ -42,7 +42,8 @@ TEST(EnhanceInTheRun, SharpFramesAreMeasuredAndLeftAlone) {
 }
 
 // `stillslam blur`: the blurred copy is a folder run reads, its frames blurred by the camera's
-// ground-truth motion (the synthetic room's camera moves between every pair of frames).
+// ground-truth motion (the synthetic room's camera moves between every pair of frames), with the
+// original's ground-truth masks.
 TEST(BlurCommand, WritesABlurredCopyThatRunReads) {
   const TempDir dir;
   const auto room = dir / "room";
@@ -54,6 +55,12 @@ TEST(BlurCommand, WritesABlurredCopyThatRunReads) {
   const auto report = read_json(blurred / "blur.json");
   EXPECT_EQ(report["frames"].get<int>(), 20);
   EXPECT_GE(report["blurred"].get<int>(), 18);  // the first and last lack ground truth around them
+  // The original's ground-truth masks are listed by absolute path, so the copy is scored too.
+  EXPECT_EQ(report["masks"].get<int>(), 20);
+  const std::string masks = read_text(blurred / "masks.txt");
+  EXPECT_NE(masks.find((std::filesystem::absolute(room) / "masks" / "").string()),
+            std::string::npos)
+      << masks;
   const auto run = run_without_detector(blurred, dir / "run");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto sharp = run_without_detector(room, dir / "sharp");

@@ -10,6 +10,7 @@
 
 #include "stillslam/enhance/exposure_blur.hpp"
 #include "stillslam/geometry/pose_interpolation.hpp"
+#include "stillslam/io/ground_truth_masks.hpp"
 #include "stillslam/io/trajectory_io.hpp"
 #include "stillslam/util/atomic_file.hpp"
 #include "stillslam/util/error.hpp"
@@ -72,14 +73,25 @@ BlurredSequenceReport write_blurred_sequence(const RgbdDataset& dataset,
   }
   write_file_atomically(out / "associations.txt", associations.str());
   write_tum_trajectory(out / "groundtruth.txt", *dataset.ground_truth());
+  // Ground-truth masks stay where they are (as the depth does): the copy's list names them by
+  // absolute path, so a blurred dynaug composite is scored as its original is.
+  if (const auto masks = GroundTruthMasks::find(dataset.root())) {
+    std::ostringstream list;
+    list << "# ground-truth masks of " << dataset.root().string() << "\n";
+    for (std::size_t i = 0; i < masks->size(); ++i) {
+      list << fmt::format("{:.6f} {}\n", masks->timestamps()[i],
+                          std::filesystem::absolute(masks->files()[i]).string());
+    }
+    write_file_atomically(out / "masks.txt", list.str());
+    report.masks = masks->size();
+  }
   std::ifstream settings_in(settings_file, std::ios::binary);
   write_file_atomically(out / "orbslam_settings.yaml",
                         std::string(std::istreambuf_iterator<char>(settings_in), {}));
-  const nlohmann::json made = {{"source", dataset.root().string()},
-                               {"exposure_ms", settings.exposure_s * 1e3},
-                               {"samples", settings.samples},
-                               {"frames", report.frames},
-                               {"blurred", report.blurred}};
+  const nlohmann::json made = {
+      {"source", dataset.root().string()}, {"exposure_ms", settings.exposure_s * 1e3},
+      {"samples", settings.samples},       {"frames", report.frames},
+      {"blurred", report.blurred},         {"masks", report.masks}};
   write_file_atomically(out / "blur.json", made.dump(2) + "\n");
   return report;
 }

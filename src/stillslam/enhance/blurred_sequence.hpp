@@ -21,6 +21,7 @@ struct BlurredSequenceSettings {
 struct BlurredSequenceReport {
   std::size_t frames = 0;
   std::size_t blurred = 0;  // the rest lie outside the ground truth's time span: left sharp
+  std::size_t masks = 0;    // ground-truth masks listed in the copy's masks.txt
 };
 
 // `settings_file` is copied beside the images as orbslam_settings.yaml. Errors name the

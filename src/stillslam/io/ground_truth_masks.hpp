@@ -19,6 +19,9 @@ class GroundTruthMasks {
   // Throws Error naming the file when it cannot be read or is not 8-bit single-channel.
   [[nodiscard]] cv::Mat load(double timestamp) const;
   [[nodiscard]] std::size_t size() const { return timestamps_.size(); }
+  // The listed masks: timestamps (ascending) and their files, beside each other.
+  [[nodiscard]] const std::vector<double>& timestamps() const { return timestamps_; }
+  [[nodiscard]] const std::vector<std::filesystem::path>& files() const { return files_; }
 
  private:
   std::vector<double> timestamps_;
