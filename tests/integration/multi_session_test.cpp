@@ -212,6 +212,37 @@ TEST_F(MultiSession, ASessionThatCannotRelocaliseStartsAMapThatMergesIntoTheLoad
   EXPECT_EQ(encode_map(map, file.identity, next_frame_id), file.bytes);
 }
 
+// The same second session in real time: mapping and loop closing on their own threads, so the
+// merge moves the map while tracking goes on (the tracker takes its last frame's pose from its
+// reference keyframe, which the merge moved). Both trajectories still share one frame.
+TEST_F(MultiSession, ARealTimeSessionMergesWhileTrackingGoesOn) {
+  const auto second = run_command(
+      cli() + " run --set Dynamics.strategy=none --dataset " + quoted(room().string()) + " --out " +
+      quoted(path("realtime").string()) + " --first-frame " + std::to_string(kSecondSessionStart) +
+      " --load-map " + quoted(first_map().string()));
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  const auto stats = read_json(path("realtime") / "stats.json");
+  const auto& counters = stats["summary"]["tracker"];
+  EXPECT_EQ(counters["maps"].get<double>(), 1.0);
+  EXPECT_GE(counters["maps_merged"].get<double>(), 1.0);
+  const Trajectory ground_truth = read_tum_trajectory(room() / "groundtruth.txt");
+  Trajectory both = read_tum_trajectory(path("first") / "trajectory.txt");
+  const Trajectory second_run = read_tum_trajectory(path("realtime") / "trajectory.txt");
+  both.insert(both.end(), second_run.begin(), second_run.end());
+  const AteResult joint = compute_ate(ground_truth, both);
+  // Measured here (six runs each): 0.0130-0.0133 m; before the tracker kept each frame's pose
+  // relative to its reference as it was when tracked, 2 of 6 runs put the frame after the merge
+  // 0.5 m off (0.034 m). The deterministic session: 0.0134 m.
+  std::cout << "[ multi-session ] real time: ATE both sessions, one alignment "
+            << joint.statistics.rmse << " m over " << joint.statistics.pairs << " frames\n";
+  EXPECT_GT(joint.statistics.pairs,
+            static_cast<std::size_t>(kFirstSessionFrames + kFrames - kSecondSessionStart - 20));
+  EXPECT_LT(joint.statistics.rmse, 0.03);
+  // No frame left in the absorbed map's old frame (measured: at most 0.026 m; such a frame was
+  // 0.5 m off).
+  EXPECT_LT(joint.statistics.max, 0.1);
+}
+
 // Without loop closing nothing links the maps: session 2 keeps its own map, in its own frame.
 TEST_F(MultiSession, WithoutPlaceRecognitionTheMapsStaySeparate) {
   const auto second = second_session("separate", "--set Loop.enabled=0");

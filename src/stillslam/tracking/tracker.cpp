@@ -262,6 +262,11 @@ void Tracker::start_new_map() {
 TrackingOutcome Tracker::track(Frame frame) {
   TrackingOutcome outcome;
   bool ok = false;
+  // The map as the frame was tracked against it: in real time, loop closing on the mapping
+  // thread may move it (a loop or merge correction) between the tracking and the end of this
+  // function, while the frame's pose stays in the map as it was.
+  std::uint64_t changes_when_tracked = 0;
+  std::optional<SE3> reference_inverse_when_tracked;  // T_world_reference then
   if (atlas_ != nullptr && state_ == TrackingState::lost &&
       lost_frames_ >= new_map_after_lost_frames_) {
     start_new_map();
@@ -308,6 +313,10 @@ TrackingOutcome Tracker::track(Frame frame) {
       outcome.line_inliers = local.line_inliers;
       ok = local.inliers >= required;
     }
+    changes_when_tracked = map_.big_changes();
+    if (reference_keyframe_ != nullptr) {
+      reference_inverse_when_tracked = reference_keyframe_->pose_inverse();
+    }
   }
 
   if (state_ != TrackingState::not_initialised || ok) {
@@ -328,7 +337,11 @@ TrackingOutcome Tracker::track(Frame frame) {
     temporary_lines_.clear();
     // The map's first keyframe made its lines rather than matching them.
     outcome.line_matches = outcome.new_keyframe ? 0 : static_cast<int>(frame.matched_lines());
-    if (!outcome.new_keyframe && !localization_only_) {
+    const bool map_moved_since_tracking =
+        reference_inverse_when_tracked && big_changes() != changes_when_tracked;
+    // A frame tracked against the map before a correction moved it would make a keyframe in the
+    // old frame: the next frame, tracked in the corrected map, may become one instead.
+    if (!outcome.new_keyframe && !localization_only_ && !map_moved_since_tracking) {
       const std::uint64_t changes_before = big_changes();
       maybe_insert_keyframe(frame, outcome);
       if (outcome.new_keyframe != nullptr && big_changes() != changes_before) {
@@ -355,7 +368,13 @@ TrackingOutcome Tracker::track(Frame frame) {
   record.reference = reference_keyframe_;
   if (ok && reference_keyframe_ != nullptr) {
     const auto lock = map_.read_lock();
-    record.pose_relative_to_reference = *frame.pose() * reference_keyframe_->pose_inverse();
+    // Relative to the reference as it was when the frame was tracked (unless the frame made a
+    // new reference keyframe): the pose is in that map, and the reference carries it through
+    // whatever correction has moved the map since.
+    const SE3 reference_inverse = outcome.new_keyframe == nullptr && reference_inverse_when_tracked
+                                      ? *reference_inverse_when_tracked
+                                      : reference_keyframe_->pose_inverse();
+    record.pose_relative_to_reference = *frame.pose() * reference_inverse;
   }
   records_.push_back(record);
   if (ok || !last_frame_) {
