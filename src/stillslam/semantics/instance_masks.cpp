@@ -170,31 +170,33 @@ void fill_unknown_runs(cv::Mat& mask, const cv::Mat& depth_roi, bool along_rows,
   constexpr int kMaxRun = 48;
   const int lines = along_rows ? mask.rows : mask.cols;
   const int length = along_rows ? mask.cols : mask.rows;
-  auto at = [&](int line, int k) -> unsigned char& {
-    return along_rows ? mask.at<unsigned char>(line, k) : mask.at<unsigned char>(k, line);
-  };
-  auto unknown = [&](int line, int k) {
-    const float z = along_rows ? depth_roi.at<float>(line, k) : depth_roi.at<float>(k, line);
-    return !(z > 0.0F);
-  };
+  // A line is walked through raw pointers with a stride (one element along a row, one row step
+  // down a column): this runs on every box of every frame, and cv::Mat::at per pixel was most
+  // of its time.
+  const std::size_t mask_stride = along_rows ? 1 : mask.step1();
+  const std::size_t depth_stride = along_rows ? 1 : depth_roi.step1();
   for (int line = 0; line < lines; ++line) {
+    unsigned char* const at = along_rows ? mask.ptr<unsigned char>(line) : mask.data + line;
+    const float* const z = along_rows ? depth_roi.ptr<float>(line) : depth_roi.ptr<float>() + line;
+    const auto object = [&](int k) { return at[k * mask_stride] != 0; };
+    const auto open_gap = [&](int k) { return !(z[k * depth_stride] > 0.0F) && !object(k); };
     int k = 0;
     while (k < length) {
-      if (!unknown(line, k) || at(line, k) != 0) {
+      if (!open_gap(k)) {
         ++k;
         continue;
       }
       const int start = k;
-      while (k < length && unknown(line, k) && at(line, k) == 0) {
+      while (k < length && open_gap(k)) {
         ++k;
       }
-      const bool left_object = start > 0 && at(line, start - 1) != 0;
-      const bool right_object = k < length && at(line, k) != 0;
+      const bool left_object = start > 0 && object(start - 1);
+      const bool right_object = k < length && object(k);
       const bool left_open = (start == 0 && borders.before) || left_object;
       const bool right_open = (k == length && borders.after) || right_object;
       if ((left_object || right_object) && left_open && right_open && k - start <= kMaxRun) {
         for (int j = start; j < k; ++j) {
-          at(line, j) = 255;
+          at[j * mask_stride] = 255;
         }
       }
     }
@@ -283,10 +285,15 @@ cv::Mat segment_layer(const cv::Mat& depth, const cv::Rect& box, float layer,
     const float* row = depth.ptr<float>(box.y + v);
     auto* out = mask.ptr<unsigned char>(v);
     const double centre = ramp.at(v);
+    const double nearest = centre - settings.front_m;
+    const double farthest = centre + settings.back_m;
     for (int u = 0; u < box.width; ++u) {
       const double z = row[box.x + u];
-      out[u] =
-          (z > 0.0 && z >= centre - settings.front_m && z <= centre + settings.back_m) ? 255 : 0;
+      // Non-short-circuit: one compare-and-mask per pixel instead of three branches.
+      out[u] = (static_cast<int>(z > 0.0) & static_cast<int>(z >= nearest) &
+                static_cast<int>(z <= farthest)) != 0
+                   ? 255
+                   : 0;
     }
   }
   remove_floor_near_feet(mask, depth_roi, ramp, settings);
