@@ -3,7 +3,8 @@
 // whole keypoint classification (membership, epipolar test, region state, eq. 1), the moving
 // objects' mask, the second feature extraction (from scratch, and on the first one's
 // OrbImageCache as tracking runs it), and the whole stage (DynamicRejection::process, inline
-// detection as in deterministic mode).
+// detection as in deterministic mode), and the real-time path of a frame the detector has not
+// reached: an earlier frame's detections carried to it and re-cut from its depth.
 // The detector runs once per frame in setup and its boxes are replayed, so the network's time is
 // not in any number here (detector_bench has it). Each iteration takes the next frame of the
 // window in order (the epipolar test compares frames two apart), wrapping at its end.
@@ -19,10 +20,12 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/imgproc.hpp>
 
+#include "stillslam/dynamics/carried_detections.hpp"
 #include "stillslam/dynamics/dynamic_feature_filter.hpp"
 #include "stillslam/dynamics/dynamic_rejection.hpp"
 #include "stillslam/dynamics/epipolar_check.hpp"
 #include "stillslam/dynamics/semantic_regions.hpp"
+#include "stillslam/geometry/pose_interpolation.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/settings/settings.hpp"
@@ -35,6 +38,9 @@ using namespace stillslam;
 
 constexpr std::size_t kFirstFrame = 240;  // people walking across, chairs and tables
 constexpr std::size_t kFrames = 30;       // one second of the sequence
+// How far behind the detector is in the carried-path benchmark: 3 frames (100 ms), what a
+// loaded 2-core machine shows; the detections before those give the people's own motion.
+constexpr std::size_t kCarriedAge = 3;
 
 std::filesystem::path shared_dir() {
   if (const char* env = std::getenv("STILLSLAM_SHARED_DIR"); env != nullptr && *env != '\0') {
@@ -72,6 +78,8 @@ struct BenchFrame {
   // The first extraction's pyramid, smoothed levels and FAST corners, as tracking keeps them
   // for the second (filled in setup; a second extraction only reads it).
   mutable OrbImageCache first_extraction;
+  DetectedFrame detected;                // the boxes with their masks, as the detector publishes
+  std::optional<SE3> ground_truth_pose;  // T_camera_world, for the carried detections' motion
 };
 
 struct Fixture {
@@ -114,6 +122,13 @@ void prepare(Fixture& fixture) {
     std::vector<Detection> masked = frame.boxes;
     attach_instance_masks(masked, frame.image.depth, frame.image.grey.size(),
                           fixture.settings.masks);
+    frame.detected = {masked, frame.image.timestamp, frame.image.depth};
+    if (dataset.ground_truth()) {
+      if (const std::optional<SE3> world_from_camera =
+              pose_at(*dataset.ground_truth(), frame.image.timestamp)) {
+        frame.ground_truth_pose = world_from_camera->inverse();
+      }
+    }
     frame.regions = make_semantic_regions(std::move(masked), fixture.settings.class_policy);
     frame.classification = filter.classify(frame.image.grey, frame.features, frame.regions);
     const cv::Mat moving = dynamic_region_mask(frame.regions, frame.classification.region_moving,
@@ -286,6 +301,53 @@ void BM_WholeStage(benchmark::State& state) {
   }
 }
 
+// A frame the detector has not reached (real time): the detections of kCarriedAge frames
+// before, moved by the camera's motion (ground truth here, the tracker's prediction in a run)
+// and the people's own image motion, then re-cut from this frame's depth. This runs on the
+// tracking thread, where a frame's own masks are cut on the detection thread.
+void BM_CarriedDetections(benchmark::State& state) {
+  const Fixture& f = fixture();
+  std::unique_ptr<DetectionCarrier> carrier;
+  if (f.ready) {
+    const ClassPolicy& policy = f.settings.class_policy;
+    carrier = std::make_unique<DetectionCarrier>(
+        f.settings.camera.camera, f.settings.dynamics.carried_max_age_ms,
+        [&policy](const Detection& detection) {
+          return policy.lookup(detection.class_name).category == MotionCategory::dynamic;
+        });
+  }
+  std::size_t next = 0;
+  std::size_t carried_objects = 0;
+  over_frames(state, [&](const BenchFrame&) {
+    // The window's first frames have no earlier ones to carry from: start kCarriedAge + 1 in.
+    const std::size_t current = kCarriedAge + 1 + next % (f.frames.size() - kCarriedAge - 1);
+    ++next;
+    const BenchFrame& frame = f.frames[current];
+    const BenchFrame& newest = f.frames[current - kCarriedAge];
+    const BenchFrame& previous = f.frames[current - kCarriedAge - 1];
+    FrameDetections found;
+    found.own_frame = false;
+    found.newest = newest.detected;
+    found.previous = previous.detected;
+    found.has_previous = true;
+    CarriedCameraMotion motion;
+    if (frame.ground_truth_pose && newest.ground_truth_pose && previous.ground_truth_pose) {
+      motion.current_from_newest = *frame.ground_truth_pose * newest.ground_truth_pose->inverse();
+      motion.newest_from_previous =
+          *newest.ground_truth_pose * previous.ground_truth_pose->inverse();
+    }
+    std::vector<Detection> carried =
+        carrier->carry(found, frame.image.timestamp, motion, frame.image.grey.size());
+    recut_from_depth(carried, frame.image.depth, frame.image.grey.size(), f.settings.masks);
+    carried_objects += carried.size();
+    benchmark::DoNotOptimize(carried.data());
+  });
+  if (state.iterations() > 0) {
+    state.counters["carried_per_frame"] =
+        static_cast<double>(carried_objects) / static_cast<double>(state.iterations());
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_InstanceMasks)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -297,5 +359,6 @@ BENCHMARK(BM_FirstExtraction)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Reextraction)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ReextractionReusingFirst)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WholeStage)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CarriedDetections)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
