@@ -83,13 +83,19 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
     // combined asks the epipolar test about potentially dynamic regions only, and of those
     // only about the points eq. 4 counts, the ones in the region's mask: the test's cost is
     // its points (Lucas-Kanade there and back), and the rest of the box would not change a
-    // decision.
+    // decision. Nor would a region with fewer points in its mask than eq. 4 needs: its state
+    // stays unknown however many of them the test measures.
     std::vector<bool> judged = membership.in_movable_box;
     if (strategy == DynamicStrategy::combined) {
       std::fill(judged.begin(), judged.end(), false);
       for (std::size_t r = 0; r < regions.size(); ++r) {
-        for (std::size_t i = 0; is_potential_class(regions[r]) && i < n; ++i) {
-          judged[i] = judged[i] || membership.in_mask[r][i];
+        const std::vector<bool>& in_mask = membership.in_mask[r];
+        if (!is_potential_class(regions[r]) ||
+            std::count(in_mask.begin(), in_mask.end(), true) < settings_.region_state.min_points) {
+          continue;
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+          judged[i] = judged[i] || in_mask[i];
         }
       }
     }
