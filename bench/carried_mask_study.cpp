@@ -9,6 +9,10 @@
 // object without one scores 0. "re-cut" is what tracking uses: the warped boxes' masks cut
 // again from frame i's depth (recut_from_depth); "warped" the warped masks themselves;
 // "unwarped" the earlier masks left where they were.
+// On a sequence with ground-truth masks (dynaug's masks.txt) the re-cut masks of the classes that
+// move by themselves are also scored against the truth, pixel by pixel over all frames (their
+// union against the moving objects' union): "truth P R", and at age 0 the frames' own masks, the
+// most a carried mask can reach.
 //
 //   carried_mask_study --dataset ../shared/data/bonn_crowd_f000-399
 //                      --trajectory /tmp/bonn_det/trajectory.txt --max-age 12
@@ -23,6 +27,7 @@
 #include <vector>
 
 #include "stillslam/dynamics/carried_detections.hpp"
+#include "stillslam/io/ground_truth_masks.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/io/trajectory_io.hpp"
 #include "stillslam/semantics/detection_provider.hpp"
@@ -89,6 +94,28 @@ void score_frame(const std::vector<Detection>& own, const std::vector<Detection>
   }
 }
 
+// Pixels of the moving objects' masks against the ground truth's, summed over frames.
+struct TruthScore {
+  double both = 0.0, carried = 0.0, truth = 0.0;
+  void add(const cv::Mat& truth_mask, const std::vector<Detection>& detections,
+           const ClassPolicy& policy, cv::Size size) {
+    cv::Mat moving(size, CV_8U, cv::Scalar(0));
+    for (const Detection& detection : detections) {
+      if (policy.lookup(detection.class_name).category == MotionCategory::dynamic) {
+        moving |= full_mask(detection, size);
+      }
+    }
+    const cv::Mat moving_truth = truth_mask > 0;
+    both += cv::countNonZero(moving & moving_truth);
+    carried += cv::countNonZero(moving);
+    truth += cv::countNonZero(moving_truth);
+  }
+  [[nodiscard]] std::string row() const {
+    return fmt::format("{:6.3f} {:6.3f}", carried > 0 ? both / carried : 0.0,
+                       truth > 0 ? both / truth : 0.0);
+  }
+};
+
 std::optional<SE3> pose_near(const Trajectory& trajectory, double timestamp) {
   for (const StampedPose& pose : trajectory) {
     if (std::abs(pose.timestamp - timestamp) < 0.005) {
@@ -127,11 +154,18 @@ int main(int argc, char** argv) {
   InlineDetection detector(make_detector(settings.detector), settings.masks);
   std::map<std::size_t, DetectedFrame> detected;
   std::map<std::size_t, std::optional<SE3>> poses;
+  const std::optional<GroundTruthMasks> truth_masks = GroundTruthMasks::find(dataset_dir);
+  std::map<std::size_t, cv::Mat> truth;
   for (std::size_t i = start; i <= last; ++i) {
     const RgbdFrame image = dataset.load(i, expect);
     detected[i] = detector.detections_for({image.colour, image.depth, image.timestamp}).newest;
     poses[i] = pose_near(trajectory, image.timestamp);
+    if (truth_masks) {
+      truth[i] = truth_masks->load(image.timestamp);
+    }
   }
+  // Frames scored against the truth: those with a ground-truth mask.
+  const auto has_truth = [&](std::size_t i) { return truth.contains(i) && !truth[i].empty(); };
   const cv::Size size(expect.width, expect.height);
   const ClassPolicy& policy = settings.class_policy;
   const auto moves_by_itself = [&](const Detection& d) {
@@ -139,12 +173,24 @@ int main(int argc, char** argv) {
   };
   const DetectionCarrier carrier(settings.camera.camera, 1e9, moves_by_itself);
   const double frame_ms = 1000.0 / settings.camera.fps;
-  std::cout << fmt::format("{:>4} {:>7} {:>7}   {:^20}   {:^20}   {:^20}\n", "age", "ms", "objects",
-                           "re-cut IoU P R", "warped IoU P R", "unwarped IoU P R");
+  std::cout << fmt::format("{:>4} {:>7} {:>7}   {:^20}   {:^20}   {:^20}{}\n", "age", "ms",
+                           "objects", "re-cut IoU P R", "warped IoU P R", "unwarped IoU P R",
+                           truth_masks ? "   truth P R" : "");
+  if (truth_masks) {
+    TruthScore own;
+    for (std::size_t i = std::max(first, std::size_t{2}); i <= last; ++i) {
+      if (has_truth(i)) {
+        own.add(truth[i], detected[i].detections, policy, size);
+      }
+    }
+    std::cout << fmt::format("{:4d} {:7.0f} {:>7}   {:^20}   {:^20}   {:^20}   {}\n", 0, 0.0, "-",
+                             "-", "-", "-", own.row());
+  }
   for (int age = 1; age <= max_age; ++age) {
     Score recut;
     Score warped;
     Score unwarped;
+    TruthScore recut_truth;
     for (std::size_t i = std::max(first, static_cast<std::size_t>(age) + 2); i <= last; ++i) {
       const std::size_t source = i - static_cast<std::size_t>(age);
       FrameDetections found;
@@ -165,10 +211,14 @@ int main(int argc, char** argv) {
       score_frame(detected[i].detections, carried, policy, size, warped);
       recut_from_depth(carried, detected[i].depth, size, settings.masks);
       score_frame(detected[i].detections, carried, policy, size, recut);
+      if (has_truth(i)) {
+        recut_truth.add(truth[i], carried, policy, size);
+      }
       score_frame(detected[i].detections, detected[source].detections, policy, size, unwarped);
     }
-    std::cout << fmt::format("{:4d} {:7.0f} {:7d}   {}   {}   {}\n", age, age * frame_ms,
-                             warped.objects, recut.row(), warped.row(), unwarped.row());
+    std::cout << fmt::format("{:4d} {:7.0f} {:7d}   {}   {}   {}{}\n", age, age * frame_ms,
+                             warped.objects, recut.row(), warped.row(), unwarped.row(),
+                             truth_masks ? "   " + recut_truth.row() : "");
   }
   return 0;
 }
