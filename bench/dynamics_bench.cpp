@@ -183,8 +183,9 @@ void BM_InstanceMasks(benchmark::State& state) {
 }
 
 // The epipolar test alone, with the points `combined` judges (those in potentially dynamic
-// regions' masks) and, for the strategies that judge every movable box (ypl, yolov7_epipolar),
-// all of those.
+// regions' masks; the filter leaves out regions with fewer than eq. 4's minimum, so this is the
+// upper bound) and, for the strategies that judge every movable box (ypl, yolov7_epipolar), all
+// of those.
 void epipolar_test(benchmark::State& state, bool judge_every_movable_box) {
   const Fixture& f = fixture();
   std::unique_ptr<EpipolarCheck> check;
