@@ -59,6 +59,14 @@ class MultiSession : public ::testing::Test {
                                     " --load-map " + quoted(first_map().string()) + " " + extra);
   }
 
+  // Session 1's trajectory followed by the named session 2 run's: one alignment must fit both.
+  static Trajectory both_sessions(const std::string& second) {
+    Trajectory both = read_tum_trajectory(path("first") / "trajectory.txt");
+    const Trajectory second_run = read_tum_trajectory(path(second) / "trajectory.txt");
+    both.insert(both.end(), second_run.begin(), second_run.end());
+    return both;
+  }
+
   static inline std::unique_ptr<TempDir> dir_;
 };
 
@@ -161,9 +169,7 @@ TEST_F(MultiSession, ASessionThatCannotRelocaliseStartsAMapThatMergesIntoTheLoad
 
   // One alignment for both sessions: fitted on their concatenation, and session 1's own.
   const Trajectory second_run = read_tum_trajectory(path("second") / "trajectory.txt");
-  Trajectory both = first_run;
-  both.insert(both.end(), second_run.begin(), second_run.end());
-  const AteResult joint = compute_ate(ground_truth, both);
+  const AteResult joint = compute_ate(ground_truth, both_sessions("second"));
   const AteResult first_alone = compute_ate(ground_truth, first_run);
   AteOptions given;
   given.given_alignment = first_alone.alignment;
@@ -225,11 +231,8 @@ TEST_F(MultiSession, ARealTimeSessionMergesWhileTrackingGoesOn) {
   const auto& counters = stats["summary"]["tracker"];
   EXPECT_EQ(counters["maps"].get<double>(), 1.0);
   EXPECT_GE(counters["maps_merged"].get<double>(), 1.0);
-  const Trajectory ground_truth = read_tum_trajectory(room() / "groundtruth.txt");
-  Trajectory both = read_tum_trajectory(path("first") / "trajectory.txt");
-  const Trajectory second_run = read_tum_trajectory(path("realtime") / "trajectory.txt");
-  both.insert(both.end(), second_run.begin(), second_run.end());
-  const AteResult joint = compute_ate(ground_truth, both);
+  const AteResult joint =
+      compute_ate(read_tum_trajectory(room() / "groundtruth.txt"), both_sessions("realtime"));
   // Measured here (six runs each): 0.0130-0.0133 m; before the tracker kept each frame's pose
   // relative to its reference as it was when tracked, 2 of 6 runs put the frame after the merge
   // 0.5 m off (0.034 m). The deterministic session: 0.0134 m.
@@ -251,12 +254,9 @@ TEST_F(MultiSession, WithoutPlaceRecognitionTheMapsStaySeparate) {
   const auto& counters = stats["summary"]["tracker"];
   EXPECT_EQ(counters["maps"].get<double>(), 2.0);
   EXPECT_EQ(counters["maps_merged"].get<double>(), 0.0);
-  const Trajectory ground_truth = read_tum_trajectory(room() / "groundtruth.txt");
-  const Trajectory first_run = read_tum_trajectory(path("first") / "trajectory.txt");
-  const Trajectory second_run = read_tum_trajectory(path("separate") / "trajectory.txt");
-  Trajectory both = first_run;
-  both.insert(both.end(), second_run.begin(), second_run.end());
-  const double joint = compute_ate(ground_truth, both).statistics.rmse;
+  const double joint =
+      compute_ate(read_tum_trajectory(room() / "groundtruth.txt"), both_sessions("separate"))
+          .statistics.rmse;
   std::cout << "[ multi-session ] unmerged: ATE both sessions, one alignment " << joint << " m\n";
   EXPECT_GT(joint, 0.1) << "two frames cannot share one alignment";
 }
