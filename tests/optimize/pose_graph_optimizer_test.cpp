@@ -16,16 +16,8 @@ namespace {
 
 constexpr int kLoopPoses = 40;
 
-// Camera-to-world poses on a circle of radius 5 m, each camera looking along the tangent.
 std::vector<SE3> circle_truth() {
-  std::vector<SE3> truth;
-  for (int i = 0; i < kLoopPoses; ++i) {
-    const double angle = 2.0 * std::numbers::pi * i / kLoopPoses;
-    const Eigen::Vector3d position(5.0 * std::cos(angle), 5.0 * std::sin(angle),
-                                   0.3 * std::sin(3.0 * angle));
-    truth.emplace_back(so3_exp(Eigen::Vector3d(0.0, 0.0, angle + std::numbers::pi / 2)), position);
-  }
-  return truth;
+  return test::circle_poses(kLoopPoses);
 }
 
 double mean_position_error(const PoseGraphProblem& graph, const std::vector<SE3>& truth) {

@@ -204,4 +204,17 @@ inline SyntheticBundle make_synthetic_bundle(const SyntheticBundleSpec& spec) {
   return bundle;
 }
 
+// Camera-to-world poses on a circle of radius 5 m, each camera looking along the tangent (the
+// pose-graph tests' loop).
+inline std::vector<SE3> circle_poses(int count) {
+  std::vector<SE3> poses;
+  for (int i = 0; i < count; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / count;
+    const Eigen::Vector3d position(5.0 * std::cos(angle), 5.0 * std::sin(angle),
+                                   0.3 * std::sin(3.0 * angle));
+    poses.emplace_back(so3_exp(Eigen::Vector3d(0.0, 0.0, angle + std::numbers::pi / 2)), position);
+  }
+  return poses;
+}
+
 }  // namespace stillslam::test

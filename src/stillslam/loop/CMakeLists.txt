@@ -15,6 +15,6 @@ if(STILLSLAM_LOOP_HAS_MPOPCNT)
                               PROPERTIES COMPILE_OPTIONS -mpopcnt)
 endif()
 # Place recognition over keyframes and loop closing (the vocabulary's users).
-target_sources(stillslam PRIVATE keyframe_database.cpp loop_detector.cpp loop_verifier.cpp
+target_sources(stillslam PRIVATE keyframe_database.cpp loop_detector.cpp loop_verifier.cpp loop_transform_estimator.cpp
                                  loop_corrector.cpp loop_closer.cpp map_merger.cpp
                                  background_global_adjustment.cpp)

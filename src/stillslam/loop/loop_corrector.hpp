@@ -1,8 +1,10 @@
 #pragma once
-// Closing a verified loop (ORB-SLAM2's CorrectLoop, SE(3) for RGB-D): the new keyframe and its
-// neighbours jump to where the loop says they are, their landmarks follow, duplicate landmarks
-// on both sides of the loop are fused, the essential graph spreads the correction over the rest
-// of the map. The global bundle adjustment that polishes the result is the loop closer's to run.
+// Closing a verified loop (ORB-SLAM2's CorrectLoop: SE(3) for RGB-D/stereo, Sim(3) for
+// monocular maps, ORB-SLAM sec. VI-D): the new keyframe and its neighbours jump to where the loop
+// says they are, their landmarks follow, duplicate landmarks on both sides of the loop are fused,
+// the essential graph (in the same group) spreads the correction over the rest of the map, and
+// each landmark follows its reference keyframe's correction (in Sim(3): rescaled with it). The
+// global bundle adjustment that polishes the result is the loop closer's to run.
 #include "stillslam/loop/loop_settings.hpp"
 #include "stillslam/loop/loop_verifier.hpp"
 #include "stillslam/map/map.hpp"

@@ -1,7 +1,7 @@
 #include "stillslam/loop/loop_verifier.hpp"
 
+#include "stillslam/geometry/scale_free_pose.hpp"
 #include "stillslam/map/map_point.hpp"
-#include "stillslam/solve/rigid_ransac.hpp"
 
 namespace stillslam {
 namespace {
@@ -32,6 +32,7 @@ std::vector<MapPoint*> neighbourhood_landmarks(KeyFrame& candidate) {
 
 LoopVerifier::LoopVerifier(const LoopSettings& settings)
     : settings_(settings),
+      transform_estimator_(settings),
       bow_matcher_(with_ratio(0.75F)),
       projection_matcher_(with_ratio(0.75F)) {}
 
@@ -69,27 +70,26 @@ std::optional<VerifiedLoop> LoopVerifier::verify(KeyFrame& keyframe,
     if (static_cast<int>(pairs.size()) < settings_.min_bow_matches) {
       continue;
     }
-    solve::RigidSettings rigid;
-    rigid.ransac.min_inliers = settings_.min_ransac_inliers;
-    const auto transform = solve::estimate_transform_ransac(pairs, keyframe.rig().camera,
-                                                            candidate->rig().camera, rigid);
-    if (!transform.valid) {
+    const auto transform =
+        transform_estimator_.estimate(pairs, keyframe.rig().camera, candidate->rig().camera);
+    if (!transform) {
       continue;
     }
-    // p_keyframe = T_kc p_candidate, so the keyframe's pose seen from the loop is T_kc T_cw.
-    const SE3 corrected_pose_cw = transform.S_a_b.rigid() * candidate->pose();
+    // p_keyframe = S_kc p_candidate, so the keyframe's pose seen from the loop is S_kc T_cw.
     VerifiedLoop loop;
     loop.candidate = candidate;
-    loop.corrected_pose_cw = corrected_pose_cw;
+    loop.corrected_S_cw = transform->S_a_b * Sim3(1.0, candidate->pose());
     loop.matches.assign(keyframe.size(), nullptr);
     for (std::size_t k = 0; k < pairs.size(); ++k) {
-      if (transform.inliers[k]) {
+      if (transform->inliers[k]) {
         loop.matches[keypoint_of[k]] = matches[keypoint_of[k]];
       }
     }
     loop.loop_landmarks = neighbourhood_landmarks(*candidate);
-    projection_matcher_.match_with_pose(keyframe, corrected_pose_cw, loop.loop_landmarks,
-                                        loop.matches, settings_.projection_radius);
+    // The rigid pose that projects as the similarity does guides the search.
+    projection_matcher_.match_with_pose(keyframe, scale_free_pose(loop.corrected_S_cw),
+                                        loop.loop_landmarks, loop.matches,
+                                        settings_.projection_radius);
     for (const MapPoint* point : loop.matches) {
       loop.match_count += point != nullptr ? 1 : 0;
     }

@@ -1,11 +1,13 @@
 #pragma once
-// Geometric verification of loop candidates (ORB-SLAM2's ComputeSim3, with the scale fixed for
-// RGB-D): landmark matches by vocabulary node, a rigid transform by RANSAC, then more matches by
-// projecting the candidate's neighbourhood with that transform; accepted with enough matches.
+// Geometric verification of loop candidates (ORB-SLAM2's ComputeSim3): landmark matches by
+// vocabulary node, the transform between the two keyframes (rigid for RGB-D/stereo, a refined
+// similarity for monocular: loop_transform_estimator), then more matches by projecting the
+// candidate's neighbourhood with that transform; accepted with enough matches.
 #include <optional>
 #include <vector>
 
 #include "stillslam/loop/loop_settings.hpp"
+#include "stillslam/loop/loop_transform_estimator.hpp"
 #include "stillslam/map/keyframe.hpp"
 #include "stillslam/matching/landmark_matcher.hpp"
 
@@ -13,7 +15,9 @@ namespace stillslam {
 
 struct VerifiedLoop {
   KeyFrame* candidate = nullptr;
-  SE3 corrected_pose_cw;                  // the new keyframe's pose as the loop says it is
+  // The new keyframe's pose as the loop says it is: S_kc T_cw, a similarity in monocular maps
+  // (scale 1 otherwise). scale_free_pose() of it is the keyframe's rigid pose after the loop.
+  Sim3 corrected_S_cw;
   std::vector<MapPoint*> matches;         // per keypoint of the new keyframe: a loop landmark
   std::vector<MapPoint*> loop_landmarks;  // the candidate neighbourhood's landmarks
   int match_count = 0;
@@ -29,6 +33,7 @@ class LoopVerifier {
 
  private:
   const LoopSettings& settings_;
+  LoopTransformEstimator transform_estimator_;
   LandmarkMatcher bow_matcher_;
   LandmarkMatcher projection_matcher_;
 };

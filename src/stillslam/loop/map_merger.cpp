@@ -66,9 +66,10 @@ MapMergeReport merge_maps(Map& map, Atlas& atlas, KeyFrame& keyframe, const Veri
     if (report.kept == report.absorbed) {
       throw std::logic_error("merge_maps: the link lies within one map (a loop)");
     }
-    // The link says T_cw(kept) = corrected_pose_cw for the keyframe whose T_cw(absorbed) is
-    // pose(): T_w(kept)_w(absorbed) = corrected_pose_cw^-1 pose().
-    report.kept_from_absorbed = link.corrected_pose_cw.inverse() * keyframe.pose();
+    // The link says T_cw(kept) = corrected_S_cw for the keyframe whose T_cw(absorbed) is
+    // pose(): T_w(kept)_w(absorbed) = corrected_S_cw^-1 pose(). Merges are RGB-D/stereo only:
+    // the scale is 1.
+    report.kept_from_absorbed = link.corrected_S_cw.rigid().inverse() * keyframe.pose();
     move_into_kept_frame(map, atlas, report.kept_from_absorbed, report.absorbed, report);
     hang_tree_from(keyframe, *link.candidate);
     atlas.merge(report.kept, report.absorbed);

@@ -5,6 +5,9 @@ target_sources(stillslam PRIVATE
   pose_optimizer.cpp
   bundle_adjuster.cpp
   pose_graph_optimizer.cpp
+  pose_graph_solve.cpp
+  sim3_pose_graph.cpp
+  sim3_refinement.cpp
   line_manifold.cpp
   line_reprojection_cost.cpp
   point_line_weights.cpp

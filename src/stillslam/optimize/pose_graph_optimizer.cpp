@@ -1,12 +1,14 @@
 #include "stillslam/optimize/pose_graph_optimizer.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <ceres/ceres.h>
 #include <Eigen/Cholesky>
 
 #include "stillslam/optimize/pose_graph_cost.hpp"
+#include "stillslam/optimize/pose_graph_solve.hpp"
 #include "stillslam/optimize/se3_jacobians.hpp"
 #include "stillslam/optimize/se3_manifold.hpp"
 #include "stillslam/util/error.hpp"
@@ -75,12 +77,7 @@ PoseGraphResult optimize_pose_graph(PoseGraphProblem& problem, const PoseGraphOp
   std::vector<bool> node_used(poses.size(), false);
   for (std::size_t e = 0; e < problem.edges.size(); ++e) {
     const PoseGraphEdge& edge = problem.edges[e];
-    if (edge.from >= poses.size() || edge.to >= poses.size() || edge.from == edge.to) {
-      throw Error("pose graph: edge " + std::to_string(e) + " joins nodes " +
-                  std::to_string(edge.from) + " and " + std::to_string(edge.to) +
-                  " but the graph has " + std::to_string(poses.size()) +
-                  " nodes (and an edge needs two distinct ones)");
-    }
+    check_edge_nodes("pose graph", e, edge.from, edge.to, poses.size());
     costs.push_back(
         std::make_unique<Se3EdgeCost>(edge.T_from_to, sqrt_information_transpose(edge, e)));
     ceres_problem.AddResidualBlock(costs.back().get(), nullptr, poses[edge.from].data(),
@@ -88,42 +85,21 @@ PoseGraphResult optimize_pose_graph(PoseGraphProblem& problem, const PoseGraphOp
     node_used[edge.from] = true;
     node_used[edge.to] = true;
   }
-  PoseGraphResult result;
-  bool any_free = false;
+  std::vector<PoseGraphBlock> blocks;
   for (std::size_t n = 0; n < poses.size(); ++n) {
-    if (!node_used[n]) {
-      continue;
-    }
-    ceres_problem.SetManifold(poses[n].data(), &manifold);
-    if (problem.nodes[n].fixed) {
-      ceres_problem.SetParameterBlockConstant(poses[n].data());
-    } else {
-      any_free = true;
-    }
+    blocks.push_back({poses[n].data(), node_used[n], problem.nodes[n].fixed});
   }
-  if (!any_free) {
-    return result;
+  const std::optional<PoseGraphResult> result =
+      solve_pose_graph(ceres_problem, manifold, blocks, options);
+  if (!result) {
+    return {};
   }
-
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.num_threads = options.num_threads;
-  solver_options.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, &ceres_problem, &summary);
-  result.initial_cost = summary.initial_cost;
-  result.final_cost = summary.final_cost;
-  // summary.iterations[0] is the evaluation at the start point, not a step.
-  result.iterations =
-      summary.iterations.empty() ? 0 : static_cast<int>(summary.iterations.size()) - 1;
-
   for (std::size_t n = 0; n < poses.size(); ++n) {
     if (!problem.nodes[n].fixed) {
       problem.nodes[n].T_world_camera = se3_from_parameters(poses[n].data());
     }
   }
-  return result;
+  return *result;
 }
 
 }  // namespace stillslam

@@ -7,8 +7,7 @@
 // tangent order [rho; phi] of SE3::exp. Solved by Levenberg-Marquardt on Ceres with the
 // Se3Manifold (left perturbation T_wi <- exp(delta) T_wi) and closed-form Jacobians.
 //
-// Monocular loop closing needs Sim(3) nodes and edges; they would come as a parallel
-// Sim3PoseGraphProblem with a 7-dof manifold and edge cost, sharing this file's structure.
+// Monocular loop closing solves the same graph over Sim(3): optimize/sim3_pose_graph.hpp.
 #include <cstddef>
 #include <vector>
 

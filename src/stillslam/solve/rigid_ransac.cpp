@@ -51,7 +51,8 @@ bool projects_within(const PinholeCamera& camera, const Eigen::Vector3d& point_c
   return point_camera.z() > 0.0 && (camera.project(point_camera) - pixel).squaredNorm() < gate;
 }
 
-// Sim3Solver::CheckInliers: b's points into camera a and a's points into camera b.
+}  // namespace
+
 int gate_inliers(std::span<const PointPairObservation> pairs, const PinholeCamera& camera_a,
                  const PinholeCamera& camera_b, const Sim3& S_a_b, double chi2,
                  std::vector<bool>& inliers) {
@@ -67,6 +68,8 @@ int gate_inliers(std::span<const PointPairObservation> pairs, const PinholeCamer
   }
   return count;
 }
+
+namespace {
 
 std::vector<std::size_t> indices_of(const std::vector<bool>& mask) {
   std::vector<std::size_t> indices;

@@ -47,6 +47,13 @@ struct RigidResult {
   explicit operator bool() const { return valid; }
 };
 
+// Sim3Solver::CheckInliers: a pair is an inlier when b's point mapped by S_a_b projects into
+// image a, and a's point mapped by S_a_b^-1 into image b, each within chi2 sigma^2 of its
+// keypoint. Fills `inliers` (sized like `pairs`) and returns their count.
+int gate_inliers(std::span<const PointPairObservation> pairs, const PinholeCamera& camera_a,
+                 const PinholeCamera& camera_b, const Sim3& S_a_b, double chi2,
+                 std::vector<bool>& inliers);
+
 // Invalid (valid = false) for fewer than max(3, min_inliers) pairs, collinear or coincident
 // points, or no hypothesis reaching min_inliers.
 RigidResult estimate_transform_ransac(std::span<const PointPairObservation> pairs,

@@ -89,6 +89,7 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       if (sensor == SensorKind::monocular) {
         slam.tracking = with_monocular_defaults(std::move(slam.tracking));
         slam.mapping = with_monocular_defaults(std::move(slam.mapping));
+        slam.loop = with_monocular_defaults(std::move(slam.loop));
       }
       slam.keep_keyframe_masks = settings.dense.enabled;
       auto vocabulary = std::make_shared<const Vocabulary>(Vocabulary::load(vocabulary_file));
