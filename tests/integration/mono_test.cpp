@@ -88,5 +88,32 @@ TEST_F(MonocularSequences, DeterministicMonoRunsReproduceBitForBit) {
   EXPECT_EQ(read_text(path("det-b") / "keyframes.txt"), read_text(path("det-a") / "keyframes.txt"));
 }
 
+// Issue 11, Sim(3) loop closing: the camera goes round the room one and a half times (the
+// sequence slam_test closes an RGB-D loop on). Monocular, the loop must be closed and lower the
+// Sim(3) ATE of the same run with loop closing off. Measured (deterministic, this binary):
+// 0.0037 m closed in Sim(3), 0.0112 m with loop closing off (0.0049 m when the loop was
+// corrected in SE(3), before monocular loops were similarities).
+TEST(MonocularLoop, RevisitedStartClosesASim3LoopAndLowersTheAte) {
+  const TempDir dir;
+  const auto made = run_command(cli() +
+                                " synth --quiet --scenario loop --frames 360 --loop-revisit 0.5 "
+                                "--seed 3 --out " +
+                                quoted((dir / "loop").string()));
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  const auto closing = run_without_detector(dir / "loop", dir / "on", "--mode mono");
+  ASSERT_EQ(closing.exit_code, 0) << closing.output;
+  const auto open =
+      run_without_detector(dir / "loop", dir / "off", "--mode mono --set Loop.enabled=0");
+  ASSERT_EQ(open.exit_code, 0) << open.output;
+  const auto closing_stats = read_json(dir / "on" / "stats.json");
+  EXPECT_GE(closing_stats["summary"]["tracker"]["loops_closed"].get<double>(), 1.0);
+  EXPECT_EQ(closing_stats["summary"]["lost"], 0);
+  const double closed_ate = read_json(dir / "on" / "metrics.json")["ate"]["rmse"].get<double>();
+  const double open_ate = read_json(dir / "off" / "metrics.json")["ate"]["rmse"].get<double>();
+  std::cout << "[ mono loop ] Sim(3) ATE with loop closing " << closed_ate << " m, without "
+            << open_ate << " m\n";
+  EXPECT_LT(closed_ate, open_ate);
+}
+
 }  // namespace
 }  // namespace stillslam::test
