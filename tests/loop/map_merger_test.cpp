@@ -104,7 +104,7 @@ std::unique_ptr<TwoSessions> two_sessions() {
 VerifiedLoop link_of(TwoSessions& sessions) {
   VerifiedLoop link;
   link.candidate = sessions.kept.back();
-  link.corrected_pose_cw = true_pose_wc(1, kKeyframesPerSession - 1).inverse();
+  link.corrected_S_cw = Sim3(1.0, true_pose_wc(1, kKeyframesPerSession - 1).inverse());
   link.matches = sessions.kept_points;
   link.loop_landmarks = sessions.kept_points;
   link.match_count = static_cast<int>(sessions.kept_points.size());
