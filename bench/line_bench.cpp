@@ -1,131 +1,165 @@
-// Line extraction timings on a real 640x480 frame (7-Scenes redkitchen frame 0 from ../shared,
-// the frame feature_bench times ORB on): LSD (the paper's detector, 2 octaves) and
-// FastLineDetector, each alone and with the masking, limits and LBD descriptors of
-// LineExtractor::extract, and frame-to-frame matching. Skipped, with a message, when ../shared
-// is absent. Issue 14's target: <= 8 ms median for the fast detector with descriptors.
-// BM_*DetectOnly time the OpenCV detectors as LineExtractor configures them, without masking,
-// limits or descriptors.
+// The line stage's parts, timed on real 640x480 Bonn crowd frames (200 and 201, people in
+// view) from ../shared: the detectors with the mask cut and the limits
+// (LineExtractor::detect_segments), the LBD descriptors of the kept segments (describe), the
+// 3-D lines from depth (solve::line_from_depth, FrameBuilder::extract_lines' loop), and
+// frame-to-frame matching. The point-line pose solve is in optimize_bench (BM_PointLinePose*).
+// Skipped, with a message, when ../shared is absent. Issue 14's target: <= 8 ms median added
+// per frame with the fast detector.
 //
 //   line_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/line_descriptor.hpp>
-#include <opencv2/ximgproc/fast_line_detector.hpp>
 
 #include "stillslam/features/line_extractor.hpp"
 #include "stillslam/features/line_matcher.hpp"
+#include "stillslam/io/rgbd_dataset.hpp"
+#include "stillslam/settings/settings.hpp"
+#include "stillslam/solve/line_triangulation.hpp"
+#include "stillslam/system/run_dataset.hpp"
 
 namespace {
 
 using stillslam::LineDetectorKind;
 
-std::filesystem::path shared_dir() {
-  if (const char* env = std::getenv("STILLSLAM_SHARED_DIR"); env != nullptr && *env != '\0') {
-    return env;
-  }
-  return STILLSLAM_SHARED_DIR_DEFAULT;
+std::filesystem::path sequence_dir() {
+  const char* env = std::getenv("STILLSLAM_SHARED_DIR");
+  const std::filesystem::path shared =
+      env != nullptr && *env != '\0' ? std::filesystem::path(env) : STILLSLAM_SHARED_DIR_DEFAULT;
+  return shared / "data/bonn_crowd_f000-399";
 }
 
-const std::filesystem::path& frame_file(int index) {
-  static const std::filesystem::path files[] = {
-      shared_dir() / "data/7scenes_redkitchen_f000-599/rgb/frame-000000.color.jpg",
-      shared_dir() / "data/7scenes_redkitchen_f000-599/rgb/frame-000001.color.jpg"};
-  return files[index];
+struct BenchSequence {
+  stillslam::Settings settings;
+  std::vector<stillslam::RgbdFrame> frames;  // 200 and 201
+};
+
+// Loaded once; nullopt when ../shared is absent.
+const std::optional<BenchSequence>& bench_sequence() {
+  static const std::optional<BenchSequence> sequence = []() -> std::optional<BenchSequence> {
+    const std::filesystem::path dir = sequence_dir();
+    if (!std::filesystem::exists(dir / "rgb.txt")) {
+      return std::nullopt;
+    }
+    BenchSequence loaded;
+    loaded.settings = stillslam::load_settings(dir / "orbslam_settings.yaml").settings;
+    const stillslam::RgbdDataset dataset = stillslam::RgbdDataset::open_tum(dir);
+    const stillslam::RgbdImageExpectations expect =
+        stillslam::rgbd_image_expectations(loaded.settings);
+    loaded.frames = {dataset.load(200, expect), dataset.load(201, expect)};
+    return loaded;
+  }();
+  return sequence;
 }
 
-// The frame, or empty after telling the benchmark why it is skipped.
-cv::Mat bench_frame(benchmark::State& state, int index = 0) {
-  cv::Mat grey = cv::imread(frame_file(index).string(), cv::IMREAD_GRAYSCALE);
-  if (grey.empty()) {
-    state.SkipWithError(("skipped: " + frame_file(index).string() +
+// The sequence, or null after telling the benchmark why it is skipped.
+const BenchSequence* sequence_or_skip(benchmark::State& state) {
+  const std::optional<BenchSequence>& sequence = bench_sequence();
+  if (!sequence) {
+    state.SkipWithError(("skipped: " + sequence_dir().string() +
                          " is absent (../shared is read-only data that CI provides)")
                             .c_str());
+    return nullptr;
   }
-  return grey;
+  return &*sequence;
 }
 
-stillslam::LineExtractorSettings settings_for(LineDetectorKind detector) {
-  stillslam::LineExtractorSettings settings;
+stillslam::LineExtractor extractor_for(const BenchSequence& sequence, LineDetectorKind detector,
+                                       int max_lines) {
+  stillslam::LineExtractorSettings settings = sequence.settings.lines.extractor;
   settings.detector = detector;
-  return settings;
+  settings.max_lines = max_lines;
+  return stillslam::LineExtractor(settings, sequence.settings.camera.camera);
 }
 
-void extract_with(benchmark::State& state, LineDetectorKind detector) {
-  const cv::Mat frame = bench_frame(state);
-  if (frame.empty()) {
+void detect_with(benchmark::State& state, LineDetectorKind detector) {
+  const BenchSequence* sequence = sequence_or_skip(state);
+  if (sequence == nullptr) {
     return;
   }
-  stillslam::LineExtractorSettings settings = settings_for(detector);
-  settings.max_lines = static_cast<int>(state.range(0));
-  const stillslam::LineExtractor extractor(settings);
+  const stillslam::LineExtractor extractor =
+      extractor_for(*sequence, detector, static_cast<int>(state.range(0)));
   std::size_t lines = 0;
   for (auto _ : state) {
-    const stillslam::LineFeatures features = extractor.extract(frame);
+    const stillslam::LineFeatures features = extractor.detect_segments(sequence->frames[0].grey);
     lines = features.size();
-    benchmark::DoNotOptimize(features.descriptors.data);
+    benchmark::DoNotOptimize(features.keylines.data());
   }
   state.counters["lines"] = static_cast<double>(lines);
 }
 
-void BM_LineExtractLsdLbd(benchmark::State& state) {
-  extract_with(state, LineDetectorKind::lsd);
-}
-void BM_LineExtractFldLbd(benchmark::State& state) {
-  extract_with(state, LineDetectorKind::fld);
-}
-
-// The detectors alone, as LineExtractor configures them.
-void BM_LsdDetectOnly(benchmark::State& state) {
-  const cv::Mat frame = bench_frame(state);
-  if (frame.empty()) {
+void describe_with(benchmark::State& state, LineDetectorKind detector) {
+  const BenchSequence* sequence = sequence_or_skip(state);
+  if (sequence == nullptr) {
     return;
   }
-  const stillslam::LineExtractorSettings settings = settings_for(LineDetectorKind::lsd);
-  const auto lsd = cv::line_descriptor::LSDDetector::createLSDDetector();
-  std::vector<cv::line_descriptor::KeyLine> keylines;
+  const stillslam::LineExtractor extractor =
+      extractor_for(*sequence, detector, static_cast<int>(state.range(0)));
+  const cv::Mat& grey = sequence->frames[0].grey;
+  const stillslam::LineFeatures segments = extractor.detect_segments(grey);
   for (auto _ : state) {
-    keylines.clear();
-    lsd->detect(frame, keylines, settings.lsd_scale, settings.lsd_octaves);
-    benchmark::DoNotOptimize(keylines.data());
+    stillslam::LineFeatures features = segments;
+    extractor.describe(grey, features);
+    benchmark::DoNotOptimize(features.descriptors.data);
   }
-  state.counters["lines"] = static_cast<double>(keylines.size());
+  state.counters["lines"] = static_cast<double>(segments.size());
 }
 
-void BM_FldDetectOnly(benchmark::State& state) {
-  const cv::Mat frame = bench_frame(state);
-  if (frame.empty()) {
+void BM_LineDetectLsd(benchmark::State& state) {
+  detect_with(state, LineDetectorKind::lsd);
+}
+void BM_LineDetectFld(benchmark::State& state) {
+  detect_with(state, LineDetectorKind::fld);
+}
+void BM_LineDescribeLsd(benchmark::State& state) {
+  describe_with(state, LineDetectorKind::lsd);
+}
+void BM_LineDescribeFld(benchmark::State& state) {
+  describe_with(state, LineDetectorKind::fld);
+}
+
+// FrameBuilder::extract_lines' depth fit, every kept FLD segment.
+void BM_LineFromDepthFld(benchmark::State& state) {
+  const BenchSequence* sequence = sequence_or_skip(state);
+  if (sequence == nullptr) {
     return;
   }
-  const stillslam::LineExtractorSettings settings = settings_for(LineDetectorKind::fld);
-  const auto fld = cv::ximgproc::createFastLineDetector(
-      static_cast<int>(settings.min_length), static_cast<float>(settings.fld_distance_threshold),
-      settings.fld_canny_low, settings.fld_canny_high, settings.fld_canny_aperture,
-      settings.fld_merge);
-  std::vector<cv::Vec4f> lines;
+  const stillslam::LineExtractor extractor =
+      extractor_for(*sequence, LineDetectorKind::fld, sequence->settings.lines.extractor.max_lines);
+  const stillslam::RgbdFrame& frame = sequence->frames[0];
+  const stillslam::LineFeatures features = extractor.detect_segments(frame.grey);
+  const stillslam::solve::LineFromDepthSettings fit;  // FrameBuilder's, as the defaults
+  int fitted = 0;
   for (auto _ : state) {
-    fld->detect(frame, lines);
-    benchmark::DoNotOptimize(lines.data());
+    fitted = 0;
+    for (const stillslam::Segment2d& segment : features.segments) {
+      fitted += stillslam::solve::line_from_depth(segment, frame.depth,
+                                                  sequence->settings.camera.camera, fit)
+                    ? 1
+                    : 0;
+    }
+    benchmark::DoNotOptimize(fitted);
   }
-  state.counters["lines"] = static_cast<double>(lines.size());
+  state.counters["lines"] = static_cast<double>(features.size());
+  state.counters["fitted"] = fitted;
 }
 
 void match_with(benchmark::State& state, LineDetectorKind detector) {
-  const cv::Mat first = bench_frame(state, 0);
-  const cv::Mat second = first.empty() ? cv::Mat() : bench_frame(state, 1);
-  if (second.empty()) {
+  const BenchSequence* sequence = sequence_or_skip(state);
+  if (sequence == nullptr) {
     return;
   }
-  const stillslam::LineExtractor extractor(settings_for(detector));
-  const stillslam::LineFeatures a = extractor.extract(first);
-  const stillslam::LineFeatures b = extractor.extract(second);
+  const stillslam::LineExtractor extractor =
+      extractor_for(*sequence, detector, sequence->settings.lines.extractor.max_lines);
+  const stillslam::LineFeatures a = extractor.extract(sequence->frames[0].grey);
+  const stillslam::LineFeatures b = extractor.extract(sequence->frames[1].grey);
   std::size_t matches = 0;
   for (auto _ : state) {
-    const auto result = stillslam::match_lines(a, b);
+    const auto result = stillslam::match_lines(a, b, sequence->settings.lines.matcher);
     matches = result.size();
     benchmark::DoNotOptimize(result.data());
   }
@@ -141,12 +175,12 @@ void BM_LineMatchFld(benchmark::State& state) {
 
 }  // namespace
 
-// The argument is max_lines: LBD costs about 0.1 ms per line on top of ~2 ms for its gradient
-// pyramid, so the count limit sets most of the price of the descriptors. 150 is the default.
-BENCHMARK(BM_LineExtractLsdLbd)->Arg(50)->Arg(150)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LineExtractFldLbd)->Arg(50)->Arg(150)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LsdDetectOnly)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FldDetectOnly)->Unit(benchmark::kMillisecond);
+// The argument is max_lines (150 is the default): the descriptors' cost grows with it.
+BENCHMARK(BM_LineDetectLsd)->Arg(150)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LineDetectFld)->Arg(150)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LineDescribeLsd)->Arg(50)->Arg(150)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LineDescribeFld)->Arg(50)->Arg(150)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LineFromDepthFld)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LineMatchLsd)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LineMatchFld)->Unit(benchmark::kMicrosecond);
 

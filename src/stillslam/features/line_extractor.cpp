@@ -151,6 +151,13 @@ std::vector<KeyLine> LineExtractor::detect(const cv::Mat& grey) const {
 }
 
 LineFeatures LineExtractor::extract(const cv::Mat& grey, const cv::Mat& dynamic_mask) const {
+  LineFeatures features = detect_segments(grey, dynamic_mask);
+  describe(grey, features);
+  return features;
+}
+
+LineFeatures LineExtractor::detect_segments(const cv::Mat& grey,
+                                            const cv::Mat& dynamic_mask) const {
   if (grey.empty() || grey.type() != CV_8UC1) {
     throw Error("line extractor: the image must be a non-empty CV_8UC1");
   }
@@ -198,6 +205,11 @@ LineFeatures LineExtractor::extract(const cv::Mat& grey, const cv::Mat& dynamic_
   LineFeatures features;
   features.keylines = std::move(kept);
   features.descriptors = cv::Mat(0, 32, CV_8UC1);
+  undistort(features);
+  return features;
+}
+
+void LineExtractor::describe(const cv::Mat& grey, LineFeatures& features) const {
   if (!features.keylines.empty()) {
     cv::line_descriptor::BinaryDescriptor::Params params;
     params.numOfOctave_ = settings_.detector == LineDetectorKind::lsd ? settings_.lsd_octaves : 1;
@@ -212,8 +224,6 @@ LineFeatures LineExtractor::extract(const cv::Mat& grey, const cv::Mat& dynamic_
                   " descriptors for " + std::to_string(features.keylines.size()) + " lines");
     }
   }
-  undistort(features);
-  return features;
 }
 
 void LineExtractor::undistort(LineFeatures& features) const {

@@ -59,7 +59,15 @@ class LineExtractor {
 
   // `grey`: CV_8UC1. `dynamic_mask` (optional, CV_8UC1, same size): 255 on moving objects, the
   // mask that rejects points. Thread-safe: each call makes its own OpenCV detector/descriptor.
+  // The same as detect_segments, then describe.
   [[nodiscard]] LineFeatures extract(const cv::Mat& grey, const cv::Mat& dynamic_mask = {}) const;
+
+  // The two steps of extract, apart for timing (bench/line_bench.cpp). detect_segments: the
+  // detector's segments cut by the mask, limited, undistorted, with no descriptors yet;
+  // describe: their LBD descriptors (the keylines must be detect_segments' on the same image).
+  [[nodiscard]] LineFeatures detect_segments(const cv::Mat& grey,
+                                             const cv::Mat& dynamic_mask = {}) const;
+  void describe(const cv::Mat& grey, LineFeatures& features) const;
 
   [[nodiscard]] const LineExtractorSettings& settings() const { return settings_; }
 
