@@ -73,6 +73,7 @@ void execute(const RunArguments& args) {
   DatasetSettings loaded = load_dataset_settings(args.dataset, args.settings, overrides, sensor);
   const auto& settings_file = loaded.file;
   Settings& settings = loaded.settings;
+  settings.dynamics.ground_truth_folder = args.dataset;  // Dynamics.strategy=ground_truth's masks
   const auto dataset = open_run_dataset(args.dataset, sensor, settings);
   if (settings.dense.enabled && sensor != SensorKind::rgbd) {
     throw Error(args.dataset, "--dense-map (Dense.enabled) needs depth images: rgbd mode only");

@@ -5,6 +5,7 @@ target_sources(stillslam PRIVATE
   dynamic_rejection.cpp
   dynamics_settings.cpp
   epipolar_check.cpp
+  ground_truth_detections.cpp
   mobility_threshold.cpp
   region_state.cpp
   semantic_regions.cpp)

@@ -61,6 +61,17 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
     return result;
   }
   const Membership membership(features, regions, settings_.mask_margin_px);
+  if (strategy == DynamicStrategy::ground_truth) {
+    // The masks are the truth: every object moves, every keypoint on one is dynamic.
+    result.dynamic_frame = !regions.empty();
+    for (std::size_t r = 0; r < regions.size(); ++r) {
+      result.region_moving[r] = true;
+      for (std::size_t i = 0; i < n; ++i) {
+        result.dynamic[i] = result.dynamic[i] || membership.in_mask[r][i];
+      }
+    }
+    return result;
+  }
 
   // The mobility of each keypoint's mask (0 outside every mask): eq. 3 for every strategy.
   std::vector<double> mask_mobility(n, 0.0);
@@ -129,6 +140,7 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
 
   switch (strategy) {
     case DynamicStrategy::none:
+    case DynamicStrategy::ground_truth:  // decided above
       break;
     case DynamicStrategy::yolov7_epipolar:
       for (std::size_t r = 0; r < regions.size(); ++r) {

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "stillslam/dynamics/ground_truth_detections.hpp"
 #include "stillslam/features/feature_subset.hpp"
 #include "stillslam/util/error.hpp"
 #include "stillslam/util/stopwatch.hpp"
@@ -158,6 +159,9 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
 std::unique_ptr<FrameObjectDetector> make_detector_for(const DynamicRejectionSettings& settings) {
   if (settings.dynamics.strategy == DynamicStrategy::none) {
     return nullptr;
+  }
+  if (settings.dynamics.strategy == DynamicStrategy::ground_truth) {
+    return std::make_unique<GroundTruthMaskDetector>(settings.dynamics.ground_truth_folder);
   }
   if (settings.detector.model == kDepthSegmentsModel) {
     return std::make_unique<DepthSegmentDetector>(settings.masks.segments);

@@ -8,12 +8,13 @@
 namespace stillslam {
 namespace {
 
-constexpr std::array<std::pair<DynamicStrategy, std::string_view>, 5> kStrategies{{
+constexpr std::array<std::pair<DynamicStrategy, std::string_view>, 6> kStrategies{{
     {DynamicStrategy::none, "none"},
     {DynamicStrategy::yolov7_epipolar, "yolov7_epipolar"},
     {DynamicStrategy::ypl, "ypl"},
     {DynamicStrategy::mobility, "mobility"},
     {DynamicStrategy::combined, "combined"},
+    {DynamicStrategy::ground_truth, "ground_truth"},
 }};
 
 }  // namespace
@@ -34,7 +35,7 @@ DynamicStrategy parse_dynamic_strategy(std::string_view name) {
     }
   }
   throw Error("unknown dynamic strategy '" + std::string(name) +
-              "': use none, yolov7_epipolar, ypl, mobility or combined");
+              "': use none, yolov7_epipolar, ypl, mobility, combined or ground_truth");
 }
 
 }  // namespace stillslam

@@ -1,5 +1,6 @@
 #pragma once
 // Settings of dynamic-feature rejection, with the papers' defaults where they give one.
+#include <filesystem>
 #include <string_view>
 
 #include "stillslam/solve/fundamental_ransac.hpp"
@@ -17,6 +18,8 @@ enum class DynamicStrategy {
                     // exceeds the adaptive threshold m_th (eq. 1) are dropped
   combined,         // ours: masks of dynamic classes by eq. 1, potentially dynamic regions by
                     // the epipolar test and eq. 4 (see dynamic_feature_filter.hpp)
+  ground_truth,     // evaluation aid: every keypoint on the sequence's own moving-object masks
+                    // (masks.txt, see ground_truth_detections.hpp) is dropped
 };
 
 std::string_view to_string(DynamicStrategy strategy);
@@ -99,6 +102,9 @@ struct DynamicsSettings {
   // people added 200-300 falsely rejected keypoints in the frames they were added to (the
   // person had moved on, or the frame's own detection overlapped him by less than the match).
   double missed_hold_ms = 0.0;
+  // The folder whose masks.txt the ground_truth strategy reads: the run command sets it to the
+  // dataset (not a settings key).
+  std::filesystem::path ground_truth_folder;
   EpipolarCheckSettings epipolar;
   RegionStateSettings region_state;
   MobilitySettings mobility;

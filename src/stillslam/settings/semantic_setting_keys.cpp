@@ -32,7 +32,8 @@ SettingKey strategy_key() {
   return {"Dynamics.strategy",
           {},
           "which keypoints on moving objects are rejected: none (ORB-SLAM), yolov7_epipolar, "
-          "ypl, mobility or combined (default)",
+          "ypl, mobility, combined (default) or ground_truth (the sequence's own masks.txt: "
+          "an evaluation aid)",
           false,
           [](Settings& s, const SettingValue& v) {
             try {
