@@ -19,6 +19,7 @@ struct SynthOptions {
   std::string layout = "tum";
   int width = 0;
   int height = 0;
+  double exposure_ms = 0.0;
   bool quiet = false;
   synth::SynthSettings settings;
 };
@@ -27,6 +28,7 @@ void run_synth(const SynthOptions& options) {
   synth::SynthSettings settings = options.settings;
   settings.scenario = synth::parse_scenario(options.scenario);
   settings.layout = synth::parse_layout(options.layout);
+  settings.exposure.exposure_s = options.exposure_ms * 1e-3;
   if (options.width > 0 || options.height > 0) {
     settings = settings.with_image_size(options.width > 0 ? options.width : settings.width,
                                         options.height > 0 ? options.height : settings.height);
@@ -98,6 +100,16 @@ void add_synth_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--width", options->width, "Image width (intrinsics scale with it)");
   command->add_option("--height", options->height, "Image height (intrinsics scale with it)");
+  command
+      ->add_option("--exposure-ms", options->exposure_ms,
+                   "Motion blur: each colour image averages the views across an exposure this "
+                   "long (camera and movers both move; 0 = sharp; at most 1000 / fps)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command
+      ->add_option("--exposure-samples", options->settings.exposure.samples,
+                   "Renders averaged per blurred image (2..64)")
+      ->capture_default_str();
   command->add_flag("--depth-noise", options->settings.depth_noise.enabled,
                     "Kinect-like depth noise, disparity quantisation and dropouts");
   command->add_flag("--quiet", options->quiet, "No progress messages");

@@ -3,6 +3,7 @@ stillslam_add_test(synth_tests unit
   settings_texture_test.cpp
   shapes_test.cpp
   sequence_test.cpp
+  exposure_test.cpp
   dataset_writer_test.cpp
   euroc_layout_test.cpp)
 # The command test runs the CLI.

@@ -141,6 +141,8 @@ std::string description_json(const SyntheticSequence& sequence) {
         {"disparity_step", s.depth_noise.disparity_step},
         {"min_depth", s.depth_noise.min_depth},
         {"grazing_cosine", s.depth_noise.grazing_cosine}}},
+      {"exposure_ms", s.exposure.exposure_s * 1e3},
+      {"exposure_samples", s.exposure.exposure_s > 0.0 ? s.exposure.samples : 0},
       {"ground_truth_convention", "T_world_camera (camera-to-world), world z up, floor z = 0"},
       {"colour_files", "PNG in RGB order; cv::imread returns BGR"},
       {"solids", solids}};

@@ -82,6 +82,13 @@ void SynthSettings::validate() const {
           "must be in [0, 1] revolutions, got " + std::to_string(loop_revisit));
   require(texel_size >= 0.0005 && texel_size <= 0.05, "texel_size",
           "must be in [0.0005, 0.05] metres");
+  // A camera cannot expose for longer than the time between two of its frames.
+  require(std::isfinite(exposure.exposure_s) && exposure.exposure_s >= 0.0 &&
+              exposure.exposure_s <= 1.0 / fps,
+          "exposure",
+          "must be in [0, 1 / fps] seconds, got " + std::to_string(exposure.exposure_s));
+  require(exposure.samples >= 2 && exposure.samples <= 64, "exposure.samples",
+          "must be in 2..64, got " + std::to_string(exposure.samples));
   if (depth_noise.enabled) {
     require(depth_noise.sigma_base >= 0.0 && depth_noise.sigma_quadratic >= 0.0,
             "depth_noise.sigma_*", "must be non-negative");

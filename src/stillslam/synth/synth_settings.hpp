@@ -44,6 +44,17 @@ struct DepthNoiseSettings {
   double grazing_cosine = 0.1;          // |cos(view, normal)| below this reads as 0
 };
 
+// Motion blur in the colour images: each is the average of `samples` renders at instants spread
+// across an exposure centred on the frame's time, the camera and the movers each where they are
+// at that instant (a physically exact box shutter for a rigid scene, people's own motion
+// included). Off (0 s) by default. The depth image and the ground truth stay those of the
+// mid-exposure instant: a depth camera is a sensor of its own, and TUM's ground truth is the
+// frame's time.
+struct ExposureSettings {
+  double exposure_s = 0.0;
+  int samples = 8;  // renders averaged per frame; 8 keep a 20 px streak within 3 px steps
+};
+
 // How the sequence is written: TUM RGB-D (colour, depth) or EuRoC stereo (grey cam0/cam1).
 enum class SynthLayout { tum, euroc };
 
@@ -80,6 +91,7 @@ struct SynthSettings {
   // hit point only, which aliases, and exists to measure what the filtering buys.
   bool texture_filtering = true;
   DepthNoiseSettings depth_noise;
+  ExposureSettings exposure;
   // EuRoC layout: the right camera sits this far (m) along the left camera's x axis, with the
   // same intrinsics and orientation (a rectified pair).
   double stereo_baseline = 0.1;

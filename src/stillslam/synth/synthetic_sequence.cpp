@@ -1,5 +1,6 @@
 #include "stillslam/synth/synthetic_sequence.hpp"
 
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -43,10 +44,32 @@ SE3 SyntheticSequence::pose(std::size_t frame) const {
   return path_.pose_at(time_of(frame));
 }
 
+SynthFrame SyntheticSequence::render_view(double time, const std::function<SE3(double)>& camera_at,
+                                          std::uint64_t noise_key) const {
+  SynthFrame view = renderer_.render(camera_at(time), time, noise_key);
+  const ExposureSettings& exposure = settings_.exposure;
+  if (exposure.exposure_s <= 0.0) {
+    return view;
+  }
+  // A box shutter: the sensor integrates the light of every instant of the exposure alike.
+  cv::Mat light = cv::Mat::zeros(view.colour.size(), CV_32FC3);
+  cv::Mat covered = view.mask.clone();
+  for (int k = 0; k < exposure.samples; ++k) {
+    const double instant = time + ((k + 0.5) / exposure.samples - 0.5) * exposure.exposure_s;
+    const SynthFrame sample = renderer_.render(camera_at(instant), instant, noise_key);
+    cv::accumulate(sample.colour, light);
+    cv::bitwise_or(covered, sample.mask, covered);
+  }
+  light.convertTo(view.colour, CV_8UC3, 1.0 / exposure.samples);
+  view.mask = covered;
+  return view;
+}
+
 SynthFrame SyntheticSequence::render(std::size_t frame) const {
   require_frame(frame, size());
-  return renderer_.render(pose(frame), time_of(frame),
-                          derive_key(derive_key(settings_.seed, kDepthNoiseStream), frame));
+  return render_view(
+      time_of(frame), [this](double time) { return path_.pose_at(time); },
+      derive_key(derive_key(settings_.seed, kDepthNoiseStream), frame));
 }
 
 SE3 SyntheticSequence::left_from_right() const {
@@ -55,8 +78,13 @@ SE3 SyntheticSequence::left_from_right() const {
 
 SynthFrame SyntheticSequence::render_right(std::size_t frame) const {
   require_frame(frame, size());
-  return renderer_.render(pose(frame) * left_from_right(), time_of(frame),
-                          derive_key(derive_key(settings_.seed, kRightDepthNoiseStream), frame));
+  const SE3 left_from_right_camera = left_from_right();
+  return render_view(
+      time_of(frame),
+      [this, &left_from_right_camera](double time) {
+        return path_.pose_at(time) * left_from_right_camera;
+      },
+      derive_key(derive_key(settings_.seed, kRightDepthNoiseStream), frame));
 }
 
 }  // namespace stillslam::synth

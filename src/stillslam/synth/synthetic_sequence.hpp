@@ -2,6 +2,8 @@
 // One synthetic RGB-D sequence: the settings, the scene and camera path they determine, and
 // random access to every frame's timestamp, ground-truth pose and rendered images.
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 
 #include "stillslam/camera/pinhole_camera.hpp"
 #include "stillslam/geometry/se3.hpp"
@@ -32,7 +34,9 @@ class SyntheticSequence {
   [[nodiscard]] double timestamp(std::size_t frame) const;
   // Ground truth T_world_camera (camera-to-world).
   [[nodiscard]] SE3 pose(std::size_t frame) const;
-  // Throws std::out_of_range for frame >= size().
+  // Throws std::out_of_range for frame >= size(). With settings().exposure the colour is
+  // motion-blurred across the exposure and the mask marks every pixel a mover covered during
+  // it; depth is the mid-exposure instant's.
   [[nodiscard]] SynthFrame render(std::size_t frame) const;
   // The view of the right camera of a rectified pair: stereo_baseline along the camera's x.
   [[nodiscard]] SynthFrame render_right(std::size_t frame) const;
@@ -40,6 +44,10 @@ class SyntheticSequence {
   [[nodiscard]] SE3 left_from_right() const;
 
  private:
+  // The view at `time` of the camera whose T_world_camera at any instant `camera_at` gives.
+  [[nodiscard]] SynthFrame render_view(double time, const std::function<SE3(double)>& camera_at,
+                                       std::uint64_t noise_key) const;
+
   SynthSettings settings_;
   Scene scene_;
   CameraPath path_;
