@@ -51,6 +51,16 @@ struct BlurMeasureSettings {
   int low_pass_length = 9;
 };
 
+// When the predicted velocity may draw a blur kernel (enhance/motion_trust): both frames it
+// comes from kept at least min_inlier_share of the median inliers of the last `history`
+// tracked frames. A pose's noise grows as 1/sqrt(inliers), so at half the usual support it is
+// ~1.4x noisier, and the velocity, a difference of two poses, more; past that a kernel is more
+// likely wrong than right. 0 trusts every prediction.
+struct MotionTrustSettings {
+  double min_inlier_share = 0.5;  // Enhance.minInlierShare
+  int history = 30;               // Enhance.inlierHistory: frames, one second at 30 Hz
+};
+
 struct DeblurSettings {
   bool enabled = false;  // Enhance.enabled: off until measured on the user's camera
   DeblurMethod method = DeblurMethod::motion;  // Enhance.method: motion or onnx
@@ -79,6 +89,7 @@ struct DeblurSettings {
   // Samples of the camera path across the exposure when drawing a kernel.
   int kernel_samples = 32;
   BlurMeasureSettings blur_measure;
+  MotionTrustSettings trust;
   LearnedDeblurSettings learned;
 };
 

@@ -67,6 +67,14 @@ std::vector<SettingKey> enhance_setting_keys() {
       "Enhance.maxKernelPx", {}, "predicted motion blur is clipped to this length (px), > 0",
       kPositive, [](auto& s) -> auto& { return s.enhance.max_kernel_px; }));
   keys.push_back(real_key(
+      "Enhance.minInlierShare", {},
+      "a kernel is drawn from the predicted motion only while the two frames it comes from kept "
+      "at least this share of the recent median inliers, in [0, 1] (0 = always)",
+      kUnitInterval, [](auto& s) -> auto& { return s.enhance.trust.min_inlier_share; }));
+  keys.push_back(int_key(
+      "Enhance.inlierHistory", "tracked frames the median inliers is taken over, >= 1", kAtLeastOne,
+      [](auto& s) -> auto& { return s.enhance.trust.history; }));
+  keys.push_back(real_key(
       "Enhance.noiseToSignal", {},
       "the Wiener filter's noise-to-signal power ratio, > 0 (higher: less ringing, less "
       "sharpening)",

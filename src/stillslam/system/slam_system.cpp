@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "stillslam/enhance/frame_enhancer.hpp"
+#include "stillslam/enhance/motion_trust.hpp"
 #include "stillslam/geometry/so3.hpp"
 #include "stillslam/loop/loop_closer.hpp"
 #include "stillslam/mapping/global_bundle_adjustment.hpp"
@@ -60,6 +61,7 @@ class SlamSystem::Impl {
                        settings_.tracking.lines),
         depth_registration_(make_depth_registration(*rig)),
         enhancer_(make_frame_enhancer(rig->camera, settings_.enhance)),
+        motion_trust_(settings_.enhance.trust),
         rejection_(settings_.rejection, rig->camera,
                    make_detection_provider(std::move(detector), settings_)),
         mapper_(map_, database_, settings_.mapping),
@@ -204,6 +206,7 @@ class SlamSystem::Impl {
     }
     result.state = outcome.state;
     result.inliers = outcome.inliers;
+    motion_trust_.observe(outcome.pose_cw ? std::optional<int>(outcome.inliers) : std::nullopt);
     result.is_keyframe = outcome.new_keyframe != nullptr;
     if (result.is_keyframe && settings_.keep_keyframe_masks) {
       // Every moving region, whether or not the frame counts as dynamic (eq. 3): what the
@@ -229,7 +232,8 @@ class SlamSystem::Impl {
   void enhance(RgbdFrame& image, TrackingResult& result) const {
     Stopwatch clock;
     const DeblurOutcome outcome =
-        enhancer_->enhance(image.colour, image.depth, tracker_->predicted_velocity());
+        enhancer_->enhance(image.colour, image.depth,
+                           motion_trust_.trusted() ? tracker_->predicted_velocity() : std::nullopt);
     if (outcome.enhanced) {
       image.colour = outcome.image;
       cv::Mat grey;
@@ -389,6 +393,7 @@ class SlamSystem::Impl {
   FrameBuilder frame_builder_;
   std::optional<DepthRegistration> depth_registration_;
   std::unique_ptr<FrameEnhancer> enhancer_;
+  MotionTrust motion_trust_;  // whether the predicted velocity may draw deblurring kernels
   DynamicRejection rejection_;
   LocalMapper mapper_;
   LoopCloser loop_closer_;
