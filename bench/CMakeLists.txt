@@ -22,6 +22,8 @@ stillslam_add_benchmark(enhance_bench enhance_bench.cpp)
 # Enhance.blurThreshold is set from.
 add_executable(blur_survey blur_survey.cpp)
 target_link_libraries(blur_survey PRIVATE stillslam stillslam_warnings CLI11::CLI11)
+add_executable(deblur_oracle deblur_oracle.cpp)
+target_link_libraries(deblur_oracle PRIVATE stillslam stillslam_warnings CLI11::CLI11)
 
 # How carried (warped) masks compare with the frame's own by age: the measurement behind
 # Dynamics.carriedMaskMaxAgeMs (a plain program printing one table).
