@@ -3,6 +3,7 @@
 // keypoints on the people should lie farther than ε from their epipolar lines, keypoints of the
 // still room nearer. "On a person" is the central
 // part of a detected person box (the box edges hold background); "room" is outside every box.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -113,6 +114,103 @@ TEST(EpipolarCheckOnWalkingHalfsphere, PeopleViolateTheConstraintAndTheRoomKeeps
   // Measured 0.77 and 0.93 (consecutive frames: 0.57 and 0.97).
   EXPECT_GT(person_rate, 0.75);
   EXPECT_GT(room_rate, 0.9);
+}
+
+// The sequence's frames as the test sees them: grey images and their ORB features.
+struct GreyFrame {
+  cv::Mat grey;
+  OrbFeatures features;
+};
+
+std::vector<GreyFrame> grey_frames(const fs::path& sequence, const Settings& settings) {
+  const OrbExtractor extractor(settings.orb, settings.camera.camera);
+  std::vector<GreyFrame> frames;
+  for (const fs::path& file : colour_frames(sequence)) {
+    GreyFrame frame;
+    cv::cvtColor(cv::imread(file.string(), cv::IMREAD_COLOR), frame.grey, cv::COLOR_BGR2GRAY);
+    frame.features = extractor.extract(frame.grey);
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+// Distances equal bit for bit, NaN (not measured) where the other is NaN.
+void expect_same_distances(const EpipolarEvidence& a, const EpipolarEvidence& b,
+                           const std::vector<bool>& asked, std::size_t frame) {
+  ASSERT_EQ(a.distance.size(), b.distance.size());
+  for (std::size_t i = 0; i < a.distance.size(); ++i) {
+    if (!asked[i]) {
+      continue;
+    }
+    EXPECT_EQ(a.measured(i), b.measured(i)) << "frame " << frame << " keypoint " << i;
+    if (a.measured(i) && b.measured(i)) {
+      EXPECT_EQ(a.distance[i], b.distance[i]) << "frame " << frame << " keypoint " << i;
+    }
+  }
+}
+
+// The test builds an image's flow pyramid only when a test needs it: a frame that asked about
+// no point still serves as the earlier image frame_gap frames later, with the same answers as
+// when every frame asked.
+TEST(EpipolarCheckOnWalkingHalfsphere, AFrameThatAskedNothingIsStillTheEarlierImage) {
+  STILLSLAM_REQUIRE_SHARED(sequence,
+                           "data/tum/rgbd_dataset_freiburg3_walking_halfsphere_10rgb_only");
+  const Settings settings = load_settings(sequence / "orbslam_settings.yaml").settings;
+  const std::vector<GreyFrame> frames = grey_frames(sequence, settings);
+  ASSERT_GE(frames.size(), 9U);
+  EpipolarCheck every_frame({}, settings.camera.camera);
+  EpipolarCheck every_third({}, settings.camera.camera);
+  int compared = 0;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const std::size_t n = frames[k].features.size();
+    const std::vector<bool> all(n, true);
+    const std::vector<bool> none(n, false);
+    const EpipolarEvidence full = every_frame.measure(frames[k].grey, frames[k].features, all, all);
+    // Frames 2, 5, 8 ask, each against a frame (0, 3, 6) that asked nothing.
+    const bool asks = k % 3 == 2;
+    const EpipolarEvidence sparse =
+        every_third.measure(frames[k].grey, frames[k].features, all, asks ? all : none);
+    if (asks) {
+      ASSERT_TRUE(full.fundamental.has_value()) << k;
+      EXPECT_EQ(sparse.reference_pairs, full.reference_pairs) << k;
+      expect_same_distances(full, sparse, all, k);
+      compared += static_cast<int>(std::count_if(sparse.distance.begin(), sparse.distance.end(),
+                                                 [](double d) { return d == d; }));
+    } else {
+      EXPECT_FALSE(sparse.fundamental.has_value()) << k;
+    }
+  }
+  EXPECT_GT(compared, 300);
+}
+
+// Each point is followed on its own: asking about half of them gives those the distances they
+// get when all are asked.
+TEST(EpipolarCheckOnWalkingHalfsphere, EachPointIsJudgedOnItsOwn) {
+  STILLSLAM_REQUIRE_SHARED(sequence,
+                           "data/tum/rgbd_dataset_freiburg3_walking_halfsphere_10rgb_only");
+  const Settings settings = load_settings(sequence / "orbslam_settings.yaml").settings;
+  const std::vector<GreyFrame> frames = grey_frames(sequence, settings);
+  EpipolarCheck all_points({}, settings.camera.camera);
+  EpipolarCheck half_points({}, settings.camera.camera);
+  int measured = 0;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const std::size_t n = frames[k].features.size();
+    const std::vector<bool> all(n, true);
+    std::vector<bool> even(n, false);
+    for (std::size_t i = 0; i < n; i += 2) {
+      even[i] = true;
+    }
+    const EpipolarEvidence full = all_points.measure(frames[k].grey, frames[k].features, all, all);
+    const EpipolarEvidence half =
+        half_points.measure(frames[k].grey, frames[k].features, all, even);
+    expect_same_distances(full, half, even, k);
+    for (std::size_t i = 1; i < n; i += 2) {
+      EXPECT_FALSE(half.measured(i)) << "not asked: frame " << k << " keypoint " << i;
+    }
+    measured += static_cast<int>(
+        std::count_if(half.distance.begin(), half.distance.end(), [](double d) { return d == d; }));
+  }
+  EXPECT_GT(measured, 300);
 }
 
 }  // namespace

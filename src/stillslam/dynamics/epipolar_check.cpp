@@ -31,69 +31,133 @@ std::vector<cv::Point2f> EpipolarCheck::undistort(const std::vector<cv::Point2f>
   return undistorted;
 }
 
+std::vector<cv::Point2f> EpipolarCheck::undistort_found(
+    const std::vector<std::optional<cv::Point2f>>& earlier) const {
+  std::vector<std::size_t> where;
+  std::vector<cv::Point2f> found;
+  for (std::size_t k = 0; k < earlier.size(); ++k) {
+    if (earlier[k]) {
+      where.push_back(k);
+      found.push_back(*earlier[k]);
+    }
+  }
+  // cv::undistortPoints solves each point on its own: a subset gets the same answers.
+  const std::vector<cv::Point2f> undistorted = undistort(found);
+  constexpr float kNone = std::numeric_limits<float>::quiet_NaN();
+  std::vector<cv::Point2f> result(earlier.size(), {kNone, kNone});
+  for (std::size_t j = 0; j < where.size(); ++j) {
+    result[where[j]] = undistorted[j];
+  }
+  return result;
+}
+
+const std::vector<cv::Mat>& EpipolarCheck::pyramid_of(FlowImage& image) const {
+  if (image.pyramid.empty()) {
+    const cv::Size window(settings_.flow_window_px, settings_.flow_window_px);
+    cv::buildOpticalFlowPyramid(image.grey, image.pyramid, window, settings_.flow_levels);
+  }
+  return image.pyramid;
+}
+
+std::vector<std::optional<cv::Point2f>> EpipolarCheck::follow_back(
+    const std::vector<cv::Mat>& current, const std::vector<cv::Mat>& previous,
+    const std::vector<cv::Point2f>& pixels) const {
+  std::vector<std::optional<cv::Point2f>> earlier(pixels.size());
+  if (pixels.empty()) {
+    return earlier;
+  }
+  const cv::Size window(settings_.flow_window_px, settings_.flow_window_px);
+  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);
+  // No error output: OpenCV computes it after the iterations, it moves no point.
+  std::vector<cv::Point2f> previous_pixels;
+  std::vector<unsigned char> found;
+  cv::calcOpticalFlowPyrLK(current, previous, pixels, previous_pixels, found, cv::noArray(), window,
+                           settings_.flow_levels, criteria);
+  // Back again only from where the forward leg arrived inside the image: the others are
+  // unreliable whatever the way back does.
+  std::vector<std::size_t> arrived;
+  std::vector<cv::Point2f> arrivals;
+  for (std::size_t k = 0; k < pixels.size(); ++k) {
+    if (found[k] != 0 && camera_.is_inside({previous_pixels[k].x, previous_pixels[k].y})) {
+      arrived.push_back(k);
+      arrivals.push_back(previous_pixels[k]);
+    }
+  }
+  if (arrived.empty()) {
+    return earlier;
+  }
+  std::vector<cv::Point2f> round_trip(arrived.size());
+  for (std::size_t j = 0; j < arrived.size(); ++j) {
+    round_trip[j] = pixels[arrived[j]];
+  }
+  std::vector<unsigned char> found_back;
+  cv::calcOpticalFlowPyrLK(previous, current, arrivals, round_trip, found_back, cv::noArray(),
+                           window, settings_.flow_levels, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
+  const double max_round_trip2 = settings_.max_round_trip_px * settings_.max_round_trip_px;
+  for (std::size_t j = 0; j < arrived.size(); ++j) {
+    const std::size_t k = arrived[j];
+    const cv::Point2f miss = round_trip[j] - pixels[k];
+    if (found_back[j] != 0 && static_cast<double>(miss.dot(miss)) <= max_round_trip2) {
+      earlier[k] = previous_pixels[k];
+    }
+  }
+  return earlier;
+}
+
 EpipolarEvidence EpipolarCheck::measure(const cv::Mat& grey, const OrbFeatures& features,
                                         const std::vector<bool>& reference,
                                         const std::vector<bool>& judged) {
+  // A copy: the image is followed into again frame_gap frames later, when the caller's buffer
+  // may hold another frame.
+  const bool has_previous = !earlier_.empty();
+  earlier_.push_back({grey.clone(), {}});
+  const bool any_judged = std::find(judged.begin(), judged.end(), true) != judged.end();
+  EpipolarEvidence evidence;
+  if (has_previous && any_judged) {
+    evidence = compare(earlier_.back(), earlier_.front(), features, reference, judged);
+  } else {
+    evidence.distance.assign(features.size(), std::numeric_limits<double>::quiet_NaN());
+  }
+  while (static_cast<int>(earlier_.size()) > std::max(1, settings_.frame_gap)) {
+    earlier_.pop_front();
+  }
+  return evidence;
+}
+
+EpipolarEvidence EpipolarCheck::compare(FlowImage& current, FlowImage& previous,
+                                        const OrbFeatures& features,
+                                        const std::vector<bool>& reference,
+                                        const std::vector<bool>& judged) const {
   EpipolarEvidence evidence;
   evidence.distance.assign(features.size(), std::numeric_limits<double>::quiet_NaN());
-  const cv::Size window(settings_.flow_window_px, settings_.flow_window_px);
-  std::vector<cv::Mat> pyramid;
-  cv::buildOpticalFlowPyramid(grey, pyramid, window, settings_.flow_levels);
-  const std::vector<cv::Mat> previous =
-      earlier_pyramids_.empty() ? std::vector<cv::Mat>{} : earlier_pyramids_.front();
-  earlier_pyramids_.push_back(pyramid);
-  while (static_cast<int>(earlier_pyramids_.size()) > std::max(1, settings_.frame_gap)) {
-    earlier_pyramids_.pop_front();
-  }
-  const bool any_judged = std::find(judged.begin(), judged.end(), true) != judged.end();
-  if (previous.empty() || !any_judged) {
-    return evidence;
-  }
+  const std::vector<cv::Mat>& current_pyramid = pyramid_of(current);
+  const std::vector<cv::Mat>& previous_pyramid = pyramid_of(previous);
 
-  // Which keypoints to follow: every judged one and an evenly strided share of the references.
+  // F from an evenly strided share of the references first: without an F the judged points
+  // need not be followed at all.
   std::size_t reference_count = 0;
   for (std::size_t i = 0; i < features.size(); ++i) {
     reference_count += reference[i] ? 1 : 0;
   }
   const std::size_t stride = std::max<std::size_t>(1, reference_count / kMaxReferencePoints);
-  std::vector<std::size_t> followed;
-  std::vector<bool> followed_as_reference;
-  std::vector<cv::Point2f> current_pixels;
+  std::vector<std::size_t> references;
+  std::vector<cv::Point2f> reference_pixels;
   std::size_t seen_reference = 0;
   for (std::size_t i = 0; i < features.size(); ++i) {
-    const bool as_reference = reference[i] && (seen_reference++ % stride == 0);
-    if (judged[i] || as_reference) {
-      followed.push_back(i);
-      followed_as_reference.push_back(as_reference);
-      current_pixels.push_back(features.keypoints[i].pt);
+    if (reference[i] && (seen_reference++ % stride == 0)) {
+      references.push_back(i);
+      reference_pixels.push_back(features.keypoints[i].pt);
     }
   }
-  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);
-  std::vector<cv::Point2f> previous_pixels;
-  std::vector<cv::Point2f> round_trip;
-  std::vector<unsigned char> found;
-  std::vector<unsigned char> found_back;
-  std::vector<float> error;
-  cv::calcOpticalFlowPyrLK(pyramid, previous, current_pixels, previous_pixels, found, error, window,
-                           settings_.flow_levels, criteria);
-  round_trip = current_pixels;
-  cv::calcOpticalFlowPyrLK(previous, pyramid, previous_pixels, round_trip, found_back, error,
-                           window, settings_.flow_levels, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
-  const std::vector<cv::Point2f> previous_undistorted = undistort(previous_pixels);
-
+  const std::vector<cv::Point2f> reference_earlier =
+      undistort_found(follow_back(current_pyramid, previous_pyramid, reference_pixels));
   std::vector<Eigen::Vector2d> reference_previous;
   std::vector<Eigen::Vector2d> reference_current;
-  std::vector<bool> reliable(followed.size(), false);
-  const double max_round_trip2 = settings_.max_round_trip_px * settings_.max_round_trip_px;
-  for (std::size_t k = 0; k < followed.size(); ++k) {
-    const cv::Point2f miss = round_trip[k] - current_pixels[k];
-    reliable[k] = found[k] != 0 && found_back[k] != 0 &&
-                  static_cast<double>(miss.dot(miss)) <= max_round_trip2 &&
-                  camera_.is_inside({previous_pixels[k].x, previous_pixels[k].y});
-    const std::size_t i = followed[k];
-    if (reliable[k] && followed_as_reference[k]) {
-      reference_previous.emplace_back(previous_undistorted[k].x, previous_undistorted[k].y);
-      reference_current.emplace_back(features.undistorted[i].x, features.undistorted[i].y);
+  for (std::size_t k = 0; k < references.size(); ++k) {
+    if (std::isfinite(reference_earlier[k].x)) {
+      const cv::Point2f& now = features.undistorted[references[k]];
+      reference_previous.emplace_back(reference_earlier[k].x, reference_earlier[k].y);
+      reference_current.emplace_back(now.x, now.y);
     }
   }
   evidence.reference_pairs = static_cast<int>(reference_previous.size());
@@ -104,13 +168,24 @@ EpipolarEvidence EpipolarCheck::measure(const cv::Mat& grey, const OrbFeatures& 
   }
   evidence.fundamental = fundamental.F;
   evidence.fundamental_inliers = fundamental.inlier_count;
-  for (std::size_t k = 0; k < followed.size(); ++k) {
-    const std::size_t i = followed[k];
-    if (judged[i] && reliable[k]) {
+
+  std::vector<std::size_t> judged_points;
+  std::vector<cv::Point2f> judged_pixels;
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    if (judged[i]) {
+      judged_points.push_back(i);
+      judged_pixels.push_back(features.keypoints[i].pt);
+    }
+  }
+  const std::vector<cv::Point2f> judged_earlier =
+      undistort_found(follow_back(current_pyramid, previous_pyramid, judged_pixels));
+  for (std::size_t k = 0; k < judged_points.size(); ++k) {
+    if (std::isfinite(judged_earlier[k].x)) {
+      const std::size_t i = judged_points[k];
       // Eq. 11: d = |p2^T F p1| / sqrt(X^2 + Y^2), p1 in the previous frame.
-      evidence.distance[i] = solve::epipolar_distance(
-          fundamental.F, {previous_undistorted[k].x, previous_undistorted[k].y},
-          {features.undistorted[i].x, features.undistorted[i].y});
+      evidence.distance[i] =
+          solve::epipolar_distance(fundamental.F, {judged_earlier[k].x, judged_earlier[k].y},
+                                   {features.undistorted[i].x, features.undistorted[i].y});
     }
   }
   return evidence;

@@ -41,11 +41,37 @@ class EpipolarCheck {
   [[nodiscard]] const EpipolarCheckSettings& settings() const { return settings_; }
 
  private:
+  // An image the test may follow points into or out of. Its Lucas-Kanade pyramid (levels and
+  // their Scharr derivatives, ~5 ms at 640x480) is built the first time a test needs it: a
+  // frame whose test is skipped (no judged points) and whose successor frame_gap later skips
+  // too never pays for one.
+  struct FlowImage {
+    cv::Mat grey;
+    std::vector<cv::Mat> pyramid;  // empty until built
+  };
+  const std::vector<cv::Mat>& pyramid_of(FlowImage& image) const;
+
+  // Follows `pixels` of `current` back into `previous` and returns, per pixel, where it was,
+  // or nullopt where the forward-backward round trip says the correspondence is unreliable.
+  // Each point is followed independently, so the answer for one does not depend on the others
+  // asked with it.
+  [[nodiscard]] std::vector<std::optional<cv::Point2f>> follow_back(
+      const std::vector<cv::Mat>& current, const std::vector<cv::Mat>& previous,
+      const std::vector<cv::Point2f>& pixels) const;
+
+  // The test proper between two images (measure() keeps the images).
+  EpipolarEvidence compare(FlowImage& current, FlowImage& previous, const OrbFeatures& features,
+                           const std::vector<bool>& reference,
+                           const std::vector<bool>& judged) const;
+
   [[nodiscard]] std::vector<cv::Point2f> undistort(const std::vector<cv::Point2f>& pixels) const;
+  // follow_back()'s answers undistorted; NaN where a point has none.
+  [[nodiscard]] std::vector<cv::Point2f> undistort_found(
+      const std::vector<std::optional<cv::Point2f>>& earlier) const;
 
   EpipolarCheckSettings settings_;
   PinholeCamera camera_;
-  std::deque<std::vector<cv::Mat>> earlier_pyramids_;  // oldest first, at most frame_gap
+  std::deque<FlowImage> earlier_;  // oldest first, at most frame_gap
 };
 
 }  // namespace stillslam
