@@ -122,7 +122,8 @@ void prepare(Fixture& fixture) {
     std::vector<Detection> masked = frame.boxes;
     attach_instance_masks(masked, frame.image.depth, frame.image.grey.size(),
                           fixture.settings.masks);
-    frame.detected = {masked, frame.image.timestamp, frame.image.depth};
+    frame.detected = {masked, frame.image.timestamp, frame.image.depth, {}};
+    fill_object_depths(frame.detected);  // as the detection thread publishes it
     if (dataset.ground_truth()) {
       if (const std::optional<SE3> world_from_camera =
               pose_at(*dataset.ground_truth(), frame.image.timestamp)) {

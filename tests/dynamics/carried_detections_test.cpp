@@ -94,6 +94,10 @@ FrameDetections carried_from(const Detection& detection, const cv::Mat& depth, d
   return found;
 }
 
+float before_box_x(const cv::Mat& rendered) {
+  return static_cast<float>(cv::boundingRect(rendered).x);
+}
+
 DetectionCarrier carrier(double max_age_ms = 1000.0) {
   return DetectionCarrier(kCamera, max_age_ms,
                           [](const Detection& d) { return d.class_name == "person"; });
@@ -178,6 +182,31 @@ TEST(CarriedDetections, APersonGoesOnMovingAsBetweenItsLastTwoDetections) {
   const auto chair = carrier().carry(found, 1.15, still, kImage);
   ASSERT_EQ(chair.size(), 1U);
   EXPECT_NEAR(chair[0].box.x, 212.0F, 0.5F);
+}
+
+TEST(CarriedDetections, UseTheDepthsTheDetectionThreadTook) {
+  const FlatObject object;
+  const cv::Mat before = render(object, SE3());
+  const SE3 current_from_first(Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.1, 0.0, 0.0));
+  CarriedCameraMotion motion;
+  motion.current_from_newest = current_from_first;
+  motion.newest_from_previous = SE3();
+  const FrameDetections bare = carried_from(detection_of(before), depth_of(before, 2.0), 1.0);
+  FrameDetections published = bare;
+  fill_object_depths(published.newest);
+  const std::vector<Detection> computed = carrier().carry(bare, 1.1, motion, kImage);
+  const std::vector<Detection> taken = carrier().carry(published, 1.1, motion, kImage);
+  ASSERT_EQ(computed.size(), 1U);
+  ASSERT_EQ(taken.size(), 1U);
+  EXPECT_EQ(taken[0].box, computed[0].box);
+  EXPECT_EQ(cv::countNonZero(full_image_mask(taken[0]) != full_image_mask(computed[0])), 0);
+
+  // They are what it warps by: a depth of 1 m instead of the object's 2 m moves it twice as far.
+  published.newest.object_depths = {1.0F};
+  const std::vector<Detection> nearer = carrier().carry(published, 1.1, motion, kImage);
+  ASSERT_EQ(nearer.size(), 1U);
+  const double shift_at_2m = computed[0].box.x - before_box_x(before);
+  EXPECT_NEAR(nearer[0].box.x - before_box_x(before), 2.0 * shift_at_2m, 1.5);
 }
 
 TEST(CarriedDetections, AnExpiredDetectionIsNotCarried) {

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stillslam/semantics/mask_warp.hpp"
+
 namespace stillslam {
 namespace {
 
@@ -100,6 +102,25 @@ TEST(ThreadedDetection, NeverWaitsLongerThanItsBudgetForASlowNetwork) {
       EXPECT_LT(result.previous.timestamp, result.newest.timestamp);
     }
   }
+}
+
+TEST(ThreadedDetection, PublishesEachObjectsDepthWithItsMask) {
+  ThreadedDetection provider(std::make_unique<ScriptedDetector>(0), {}, 500.0);
+  const cv::Mat depth = person_depth();
+  const FrameDetections found = provider.detections_for(frame_at(1.0, depth));
+  ASSERT_TRUE(found.own_frame);
+  ASSERT_EQ(found.newest.detections.size(), 1U);
+  // Taken once on the detection thread, the median a frame it is carried to would take.
+  ASSERT_EQ(found.newest.object_depths.size(), 1U);
+  ASSERT_TRUE(found.newest.object_depths[0].has_value());
+  EXPECT_EQ(found.newest.object_depths[0],
+            object_depth(found.newest.detections[0], found.newest.depth));
+  EXPECT_FLOAT_EQ(*found.newest.object_depths[0], 1.5F);  // the person, not the wall
+
+  // A frame published without them computes the same on demand.
+  DetectedFrame bare = found.newest;
+  bare.object_depths.clear();
+  EXPECT_EQ(bare.object_depth_of(0), found.newest.object_depth_of(0));
 }
 
 }  // namespace

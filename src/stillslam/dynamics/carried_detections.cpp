@@ -123,8 +123,9 @@ std::vector<Detection> DetectionCarrier::carry(const FrameDetections& found, dou
   const double interval = newest.timestamp - found.previous.timestamp;
   std::vector<Detection> carried;
   carried.reserve(newest.detections.size());
-  for (const Detection& detection : newest.detections) {
-    const std::optional<float> depth = object_depth(detection, newest.depth);
+  for (std::size_t i = 0; i < newest.detections.size(); ++i) {
+    const Detection& detection = newest.detections[i];
+    const std::optional<float> depth = newest.object_depth_of(i);
     const cv::Matx33d by_camera = plane_homography(camera_, current_from_newest, depth);
     Detection moved = warp_detection(detection, by_camera, image_size);
     if (found.has_previous && interval > 0.0 && moves_by_itself_(detection)) {
@@ -158,8 +159,8 @@ std::vector<DetectionCarrier::Missed> DetectionCarrier::missed(
     if (!moves_by_itself_(detection)) {
       continue;
     }
-    const cv::Matx33d by_camera = plane_homography(camera_, current_from_earlier.value_or(SE3()),
-                                                   object_depth(detection, earlier.depth));
+    const cv::Matx33d by_camera =
+        plane_homography(camera_, current_from_earlier.value_or(SE3()), earlier.object_depth_of(i));
     Detection moved = warp_detection(detection, by_camera, image_size);
     if (!moved.box.empty() &&
         same_object(moved, current, cv::Matx33d::eye(), image_size) == nullptr) {

@@ -60,7 +60,7 @@ void DynamicRejection::hold_missed(std::vector<Detection>& detections, const Rgb
   }
   std::vector<double> seen(detections.size(), image.timestamp);
   if (!recent_.detections.empty()) {
-    DetectedFrame young{{}, recent_.timestamp, recent_.depth};
+    DetectedFrame young{{}, recent_.timestamp, recent_.depth, {}};
     std::vector<double> young_seen;
     for (std::size_t i = 0; i < recent_.detections.size(); ++i) {
       if ((image.timestamp - recent_seen_[i]) * 1000.0 <= hold_ms) {
@@ -87,7 +87,7 @@ void DynamicRejection::hold_missed(std::vector<Detection>& detections, const Rgb
       seen.push_back(young_seen[lost[k].source]);
     }
   }
-  recent_ = {detections, image.timestamp, image.depth};
+  recent_ = {detections, image.timestamp, image.depth, {}};
   recent_seen_ = std::move(seen);
 }
 

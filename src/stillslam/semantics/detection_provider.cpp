@@ -2,9 +2,24 @@
 
 #include <chrono>
 
+#include "stillslam/semantics/mask_warp.hpp"
 #include "stillslam/util/stopwatch.hpp"
 
 namespace stillslam {
+
+std::optional<float> DetectedFrame::object_depth_of(std::size_t i) const {
+  if (object_depths.size() == detections.size()) {
+    return object_depths[i];
+  }
+  return object_depth(detections[i], depth);
+}
+
+void fill_object_depths(DetectedFrame& frame) {
+  frame.object_depths.clear();
+  for (const Detection& detection : frame.detections) {
+    frame.object_depths.push_back(object_depth(detection, frame.depth));
+  }
+}
 
 MaskedDetector::MaskedDetector(std::unique_ptr<ObjectDetector> detector, InstanceMaskSettings masks)
     : detector_(std::move(detector)), masks_(std::move(masks)) {}
@@ -79,6 +94,11 @@ void ThreadedDetection::run() {
     lock.unlock();
     Published published;
     published.frame = detector_->detect(frame, published.detect_ms, published.masks_ms);
+    // Every frame the detections are carried to warps them by these depths: taken once here,
+    // off the tracking thread, and counted with the masks.
+    Stopwatch depths_clock;
+    fill_object_depths(published.frame);
+    published.masks_ms += depths_clock.elapsed_ms();
     lock.lock();
     busy_ = false;
     const double spent = published.detect_ms + published.masks_ms;

@@ -37,7 +37,17 @@ struct DetectedFrame {
   std::vector<Detection> detections;
   double timestamp = 0.0;
   cv::Mat depth;  // the depth the masks were cut from
+  // Per detection, object_depth() on `depth` (semantics/mask_warp.hpp), the plane a carried
+  // mask is warped by. The detection thread fills it once when it publishes the frame, so the
+  // frames the detections are carried to do not take the median again; empty otherwise.
+  std::vector<std::optional<float>> object_depths;
+
+  // object_depths[i] when filled, else computed now.
+  [[nodiscard]] std::optional<float> object_depth_of(std::size_t i) const;
 };
+
+// Fills frame.object_depths, as the detection thread does before it publishes a frame.
+void fill_object_depths(DetectedFrame& frame);
 
 struct FrameDetections {
   DetectedFrame newest;    // the asked frame's own, or the newest earlier frame's
