@@ -195,6 +195,7 @@ void epipolar_test(benchmark::State& state, bool judge_every_movable_box) {
   }
   double judged_points = 0.0;
   double reference_pairs = 0.0;
+  double tested_frames = 0.0;  // with a point to judge: the others build no flow pyramid
   over_frames(state, [&](const BenchFrame& frame) {
     const std::size_t n = frame.features.size();
     std::vector<bool> reference(n, true);
@@ -212,7 +213,9 @@ void epipolar_test(benchmark::State& state, bool judge_every_movable_box) {
     }
     const EpipolarEvidence evidence =
         check->measure(frame.image.grey, frame.features, reference, judged);
-    judged_points += static_cast<double>(std::count(judged.begin(), judged.end(), true));
+    const auto judged_here = std::count(judged.begin(), judged.end(), true);
+    judged_points += static_cast<double>(judged_here);
+    tested_frames += judged_here > 0 ? 1.0 : 0.0;
     reference_pairs += evidence.reference_pairs;
     benchmark::DoNotOptimize(evidence.distance.data());
   });
@@ -220,6 +223,7 @@ void epipolar_test(benchmark::State& state, bool judge_every_movable_box) {
     const auto frames = static_cast<double>(state.iterations());
     state.counters["judged_per_frame"] = judged_points / frames;
     state.counters["reference_pairs_per_frame"] = reference_pairs / frames;
+    state.counters["tested_share"] = tested_frames / frames;
   }
 }
 void BM_EpipolarCombined(benchmark::State& state) {
