@@ -14,7 +14,9 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <opencv2/line_descriptor.hpp>
 
+#include "stillslam/features/lbd_descriptor.hpp"
 #include "stillslam/features/line_extractor.hpp"
 #include "stillslam/features/line_matcher.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
@@ -115,6 +117,43 @@ void BM_LineDetectLsd(benchmark::State& state) {
 void BM_LineDetectFld(benchmark::State& state) {
   detect_with(state, LineDetectorKind::fld);
 }
+// OpenCV contrib's LBD (line_descriptor::BinaryDescriptor::compute, which builds its own
+// whole-image Gaussian pyramid and gradients), what describe used before
+// features/lbd_descriptor: the baseline of the BM_LineDescribe* figures, in the same minutes.
+void BM_LineDescribeOpenCvFld(benchmark::State& state) {
+  const BenchSequence* sequence = sequence_or_skip(state);
+  if (sequence == nullptr) {
+    return;
+  }
+  const stillslam::LineExtractor extractor =
+      extractor_for(*sequence, LineDetectorKind::fld, static_cast<int>(state.range(0)));
+  const cv::Mat& grey = sequence->frames[0].grey;
+  const stillslam::LineFeatures segments = extractor.detect_segments(grey);
+  cv::line_descriptor::BinaryDescriptor::Params params;
+  params.numOfOctave_ = 1;
+  for (auto _ : state) {
+    std::vector<cv::line_descriptor::KeyLine> keylines = segments.keylines;
+    cv::Mat descriptors;
+    cv::line_descriptor::BinaryDescriptor::createBinaryDescriptor(params)->compute(grey, keylines,
+                                                                                   descriptors);
+    benchmark::DoNotOptimize(descriptors.data);
+  }
+  state.counters["lines"] = static_cast<double>(segments.size());
+}
+
+// The shared part of describe: the level-0 gradient image that every FLD segment's LBD reads.
+void BM_LineGradients(benchmark::State& state) {
+  const BenchSequence* sequence = sequence_or_skip(state);
+  if (sequence == nullptr) {
+    return;
+  }
+  for (auto _ : state) {
+    const stillslam::ImageGradients gradients =
+        stillslam::ImageGradients::of(sequence->frames[0].grey);
+    benchmark::DoNotOptimize(gradients.dx.data);
+  }
+}
+
 void BM_LineDescribeLsd(benchmark::State& state) {
   describe_with(state, LineDetectorKind::lsd);
 }
@@ -180,6 +219,8 @@ BENCHMARK(BM_LineDetectLsd)->Arg(150)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LineDetectFld)->Arg(150)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LineDescribeLsd)->Arg(50)->Arg(150)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LineDescribeFld)->Arg(50)->Arg(150)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LineGradients)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LineDescribeOpenCvFld)->Arg(50)->Arg(150)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LineFromDepthFld)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LineMatchLsd)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LineMatchFld)->Unit(benchmark::kMicrosecond);

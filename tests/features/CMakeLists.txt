@@ -3,6 +3,7 @@ stillslam_add_test(features_tests unit
   adaptive_threshold_test.cpp
   feature_grid_test.cpp
   feature_subset_test.cpp
+  lbd_descriptor_test.cpp
   line_extractor_test.cpp
   line_matcher_test.cpp
   line_matching_real_frames_test.cpp

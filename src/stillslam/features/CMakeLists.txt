@@ -2,6 +2,7 @@ target_sources(stillslam PRIVATE
   adaptive_threshold.cpp
   feature_grid.cpp
   feature_subset.cpp
+  lbd_descriptor.cpp
   line_extractor.cpp
   line_matcher.cpp
   orb_descriptor.cpp

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/fast_line_detector.hpp>
 
+#include "stillslam/features/lbd_descriptor.hpp"
 #include "stillslam/util/error.hpp"
 
 namespace stillslam {
@@ -33,7 +34,7 @@ Segment2d segment_of(const KeyLine& keyline) {
 
 // Rewrites the keyline's endpoints (level-0 pixels) and every field derived from them, with the
 // conventions of LSDDetector (lengths and pixel counts measured in the keyline's octave image,
-// response relative to that image's larger side), which BinaryDescriptor::compute relies on.
+// response relative to that image's larger side); describe reads the octave endpoints.
 void set_endpoints(KeyLine& keyline, const Segment2d& segment, float scale, cv::Size octave_size) {
   keyline.startPointX = static_cast<float>(segment.start.x());
   keyline.startPointY = static_cast<float>(segment.start.y());
@@ -60,6 +61,16 @@ void set_endpoints(KeyLine& keyline, const Segment2d& segment, float scale, cv::
 cv::Size octave_size(cv::Size image, float scale) {
   return {static_cast<int>(static_cast<float>(image.width) / scale),
           static_cast<int>(static_cast<float>(image.height) / scale)};
+}
+
+// The next octave of LSD's pyramid: smoothed against aliasing, then reduced by lsd_scale.
+cv::Mat next_octave(const cv::Mat& image, const LineExtractorSettings& settings) {
+  cv::Mat smoothed;
+  cv::GaussianBlur(image, smoothed, cv::Size(5, 5), 1.0);
+  cv::Mat reduced;
+  cv::resize(smoothed, reduced, octave_size(image.size(), static_cast<float>(settings.lsd_scale)),
+             0.0, 0.0, cv::INTER_LINEAR);
+  return reduced;
 }
 
 std::vector<KeyLine> fast_line_segments(const cv::Mat& grey,
@@ -196,8 +207,7 @@ LineFeatures LineExtractor::detect_segments(const cv::Mat& grey,
   if (kept.size() > static_cast<std::size_t>(settings_.max_lines)) {
     kept.resize(static_cast<std::size_t>(settings_.max_lines));
   }
-  // BinaryDescriptor::compute files keylines by (class_id, octave) and leaves stale slots for
-  // unused class ids: the ids must be exactly 0..N-1.
+  // class_id is the keyline's index in the features.
   for (std::size_t i = 0; i < kept.size(); ++i) {
     kept[i].class_id = static_cast<int>(i);
   }
@@ -210,18 +220,31 @@ LineFeatures LineExtractor::detect_segments(const cv::Mat& grey,
 }
 
 void LineExtractor::describe(const cv::Mat& grey, LineFeatures& features) const {
-  if (!features.keylines.empty()) {
-    cv::line_descriptor::BinaryDescriptor::Params params;
-    params.numOfOctave_ = settings_.detector == LineDetectorKind::lsd ? settings_.lsd_octaves : 1;
-    params.reductionRatio = settings_.lsd_scale;
-    const cv::Ptr<cv::line_descriptor::BinaryDescriptor> lbd =
-        cv::line_descriptor::BinaryDescriptor::createBinaryDescriptor(params);
-    std::vector<KeyLine> described = features.keylines;
-    lbd->compute(grey, described, features.descriptors);
-    if (described.size() != features.keylines.size() ||
-        features.descriptors.rows != static_cast<int>(features.keylines.size())) {
-      throw Error("line extractor: LBD returned " + std::to_string(features.descriptors.rows) +
-                  " descriptors for " + std::to_string(features.keylines.size()) + " lines");
+  features.descriptors = cv::Mat(static_cast<int>(features.size()), kLbdBytes, CV_8UC1);
+  // Gradients only of the octaves that hold segments (FLD: level 0 alone), made once and shared
+  // by their segments; each segment is described in its own octave's pixels.
+  int top_octave = -1;
+  for (const KeyLine& keyline : features.keylines) {
+    top_octave = std::max(top_octave, keyline.octave);
+  }
+  const LbdDescriptor lbd;  // the paper's m = 9, w = 7
+  cv::Mat octave_image = grey;
+  for (int octave = 0; octave <= top_octave; ++octave) {
+    if (octave > 0) {
+      octave_image = next_octave(octave_image, settings_);
+    }
+    const auto on_octave = [octave](const KeyLine& keyline) { return keyline.octave == octave; };
+    if (std::none_of(features.keylines.begin(), features.keylines.end(), on_octave)) {
+      continue;
+    }
+    const ImageGradients gradients = ImageGradients::of(octave_image);
+    for (std::size_t i = 0; i < features.size(); ++i) {
+      const KeyLine& keyline = features.keylines[i];
+      if (on_octave(keyline)) {
+        lbd.describe(gradients, Eigen::Vector2f(keyline.sPointInOctaveX, keyline.sPointInOctaveY),
+                     Eigen::Vector2f(keyline.ePointInOctaveX, keyline.ePointInOctaveY),
+                     features.descriptors.ptr<std::uint8_t>(static_cast<int>(i)));
+      }
     }
   }
 }
