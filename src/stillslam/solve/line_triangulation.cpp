@@ -123,7 +123,8 @@ std::optional<LineFromDepth> line_from_depth(const Segment2d& segment, const cv:
   std::mt19937 rng(settings.seed);
   std::vector<std::size_t> sample;
   std::vector<std::size_t> best_inliers;
-  for (int iteration = 0; iteration < settings.ransac_iterations; ++iteration) {
+  int iterations = settings.ransac_iterations;
+  for (int iteration = 0; iteration < iterations; ++iteration) {
     draw_distinct_indices(rng, points.size(), 2, sample);
     const Eigen::Vector3d direction = points[sample[1]] - points[sample[0]];
     if (direction.norm() < 1e-6) {
@@ -132,6 +133,9 @@ std::optional<LineFromDepth> line_from_depth(const Segment2d& segment, const cv:
     auto inliers = inliers_of({points[sample[0]], direction.normalized()}, points, settings);
     if (inliers.size() > best_inliers.size()) {
       best_inliers = std::move(inliers);
+      iterations = required_ransac_iterations(
+          static_cast<double>(best_inliers.size()) / static_cast<double>(points.size()), 2,
+          settings.probability, settings.ransac_iterations);
     }
   }
   if (best_inliers.size() < 2) {

@@ -29,7 +29,11 @@ struct LineFromDepthSettings {
   double inlier_per_depth2 = 0.01;
   int min_inliers = 8;
   double min_inlier_fraction = 0.6;  // of the samples with a valid depth
-  int ransac_iterations = 60;        // two-point samples; far more than 0.99 at 60 % inliers
+  // Two-point samples: at most this many, and no more than the adaptive count for the inlier
+  // ratio seen so far at `probability` (required_ransac_iterations): 3 at 90 % inliers, 11 at
+  // 60 %; the cap is far more than 0.99 needs at 60 %.
+  int ransac_iterations = 60;
+  double probability = 0.99;
   std::uint32_t seed = kDefaultRansacSeed;
   // The viewing ray of an endpoint must meet the fitted line at more than this angle (degrees);
   // otherwise the endpoint's position along the line is unconstrained.
