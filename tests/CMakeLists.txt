@@ -35,7 +35,7 @@ function(stillslam_add_test name label)
   endif()
 endfunction()
 
-foreach(stage util geometry camera settings io eval synth odometry features semantics dynamics loop map persistence matching mapping solve optimize system report benchmark enhance dense viewer)
+foreach(stage util geometry camera settings io eval synth odometry features semantics dynamics loop map persistence matching mapping solve optimize tracking system report benchmark enhance dense viewer)
   add_subdirectory(${stage})
 endforeach()
 # Whole-system runs of the CLI: far too slow under ThreadSanitizer (system/ and the stages' thread

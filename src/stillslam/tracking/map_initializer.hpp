@@ -8,10 +8,9 @@
 
 #include "stillslam/loop/vocabulary.hpp"
 #include "stillslam/map/map.hpp"
+#include "stillslam/tracking/tracking_settings.hpp"
 
 namespace stillslam {
-
-struct TrackingSettings;
 
 class MapInitializer {
  public:
@@ -27,17 +26,27 @@ class MapInitializer {
   virtual std::vector<KeyFrame*> initialise(Frame& frame) = 0;
 };
 
-// RGB-D and stereo: the first frame with enough depth keypoints becomes the first keyframe, each
-// depth keypoint a landmark (and each segment with a 3-D fit a line landmark).
+// Whether a frame with `depth_points` depth keypoints and `depth_lines` segments with a 3-D fit
+// may start the map: depth_points + points_per_line * depth_lines >= min_points, the lines
+// counting only when `lines_enabled`.
+[[nodiscard]] bool enough_depth_structure(int depth_points, int depth_lines,
+                                          const DepthInitializerSettings& settings,
+                                          bool lines_enabled);
+
+// RGB-D and stereo: the first frame with enough depth keypoints (and, with lines, segments with
+// a 3-D fit: enough_depth_structure) becomes the first keyframe, each depth keypoint a landmark
+// and each segment with a 3-D fit a line landmark.
 class DepthMapInitializer final : public MapInitializer {
  public:
-  DepthMapInitializer(Map& map, const Vocabulary& vocabulary, int min_points);
+  DepthMapInitializer(Map& map, const Vocabulary& vocabulary, DepthInitializerSettings settings,
+                      bool lines_enabled);
   std::vector<KeyFrame*> initialise(Frame& frame) override;
 
  private:
   Map& map_;
   const Vocabulary& vocabulary_;
-  int min_points_;
+  DepthInitializerSettings settings_;
+  bool lines_enabled_;
 };
 
 // The initializer for `sensor` (the two-view one for a monocular rig).

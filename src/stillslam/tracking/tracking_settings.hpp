@@ -18,14 +18,26 @@ struct KeyframePolicySettings {
   int min_inliers = 15;          // never insert with fewer inliers
 };
 
+// RGB-D and stereo initialisation (tracking/map_initializer): the first frame with enough
+// depth-backed structure starts the map.
+struct DepthInitializerSettings {
+  int min_points = 500;  // ORB-SLAM2's StereoInitialization: depth keypoints
+  // With Lines.enabled=1, a segment whose 3-D line was fitted to the depth along it (both
+  // endpoints on it) counts as this many points towards min_points. By the pose constraints of
+  // the depth-backed initial map: a 3-D point matched again fixes 3 of the pose's 6 degrees of
+  // freedom, a 3-D line 4 (every motion but sliding along it and turning about it), so a line
+  // counts as 4/3 of a point. 0 = lines never count.
+  double points_per_line = 4.0 / 3.0;
+};
+
 struct TrackingSettings {
   DepthSamplingSettings depth;
   StereoMatcherSettings stereo;  // Stereo.* (stereo rigs)
   OrbMatcherSettings matcher;
   PoseOptimizerSettings pose;
   KeyframePolicySettings keyframes;
-  LineSettings lines;            // Lines.*: extraction, matching and weights of line landmarks
-  int min_initial_points = 500;  // depth keypoints needed to initialise the map (RGB-D)
+  LineSettings lines;  // Lines.*: extraction, matching and weights of line landmarks
+  DepthInitializerSettings depth_initializer;          // RGB-D / stereo map start
   MonocularInitializerSettings monocular_initializer;  // Initializer.* (monocular rigs)
   float last_frame_radius = 7.0F;  // projection search radius from the last frame (RGB-D: 7)
   float local_map_radius = 1.0F;   // ... from the local map (3 just after relocalisation)

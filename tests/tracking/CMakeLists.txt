@@ -1,0 +1,1 @@
+stillslam_add_test(tracking_tests unit map_initializer_test.cpp)
