@@ -29,11 +29,12 @@ namespace {
 // hand-held motion: 1-3 px). A wrong match that survives the matcher's gates (within 10 deg,
 // within 40 px) is typically a neighbouring parallel edge, 5-40 px away.
 constexpr double kCorrectPx = 5.0;
-// Measured here (OpenCV 4.6, Debian 12): 90.7 % with LSD (685 of 755 judged), 92.5 % with FLD
-// (417 of 451); the run is deterministic. The bound leaves about 6 points for other OpenCV
-// builds, whose LSD/FLD/LBD arithmetic can change which segments exist and so which pairs are
-// judged. Of the misses only 4 (LSD) and 2 (FLD) lie beyond 10 px; the rest sit between 5 and
-// 10 px, at the edge of the error budget above rather than on another edge.
+// Measured here (OpenCV 4.6, Debian 12, features/lbd_descriptor): 90.5 % with LSD (648 of 716
+// judged), 92.3 % with FLD (394 of 427); with OpenCV's LBD it was 90.7 % (685 of 755) and
+// 92.5 % (417 of 451). The run is deterministic. The bound leaves about 6 points for other
+// OpenCV builds, whose LSD/FLD arithmetic can change which segments exist and so which pairs
+// are judged. Of the misses only 8 (LSD) and 2 (FLD) lie beyond 10 px; the rest sit between 5
+// and 10 px, at the edge of the error budget above rather than on another edge.
 constexpr double kMinCorrectFraction = 0.85;
 
 // Ground-truth pose at `time`, linear in translation and slerp in rotation between samples.

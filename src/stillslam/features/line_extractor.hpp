@@ -2,7 +2,7 @@
 // Line segments of the static background with LBD descriptors (YPL-SLAM, section 3.4): LSD
 // (OpenCV contrib line_descriptor::LSDDetector, an octave pyramid) or ximgproc's
 // FastLineDetector, cut by the dynamic mask, length- and count-limited, then described with
-// line_descriptor::BinaryDescriptor::compute (LBD, 256 bits).
+// features/lbd_descriptor (LBD, 256 bits) on the gradients of the octaves holding segments.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -58,7 +58,7 @@ class LineExtractor {
                          std::optional<PinholeCamera> camera = std::nullopt);
 
   // `grey`: CV_8UC1. `dynamic_mask` (optional, CV_8UC1, same size): 255 on moving objects, the
-  // mask that rejects points. Thread-safe: each call makes its own OpenCV detector/descriptor.
+  // mask that rejects points. Thread-safe: each call makes its own detector and descriptor.
   // The same as detect_segments, then describe.
   [[nodiscard]] LineFeatures extract(const cv::Mat& grey, const cv::Mat& dynamic_mask = {}) const;
 
