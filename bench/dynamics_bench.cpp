@@ -4,7 +4,8 @@
 // objects' mask, the second feature extraction (from scratch, and on the first one's
 // OrbImageCache as tracking runs it), and the whole stage (DynamicRejection::process, inline
 // detection as in deterministic mode), and the real-time path of a frame the detector has not
-// reached: an earlier frame's detections carried to it and re-cut from its depth.
+// reached: an earlier frame's detections carried to it and re-cut from its depth. And the
+// instance masks of the same frames without depth (mono, stereo): SINet on each person's box.
 // The detector runs once per frame in setup and its boxes are replayed, so the network's time is
 // not in any number here (detector_bench has it). Each iteration takes the next frame of the
 // window in order (the epipolar test compares frames two apart), wrapping at its end.
@@ -28,9 +29,12 @@
 #include "stillslam/geometry/pose_interpolation.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
+#include "stillslam/semantics/portrait_segmenter.hpp"
 #include "stillslam/settings/settings.hpp"
+#include "stillslam/system/run_statistics.hpp"
 #include "stillslam/system/tracker_factory.hpp"
 #include "stillslam/tracking/frame_builder.hpp"
+#include "stillslam/util/stopwatch.hpp"
 
 namespace {
 
@@ -180,6 +184,37 @@ void BM_InstanceMasks(benchmark::State& state) {
     attach_instance_masks(detections, frame.image.depth, frame.image.grey.size(), f.settings.masks);
     benchmark::DoNotOptimize(detections.data());
   });
+}
+
+// The same frames' masks without their depth, as a monocular run cuts them on the detection
+// thread: the portrait segmenter on every person's box crop, eq. 4, other objects their boxes.
+// Counters: each frame's time (median and p95 over the iterations, ms) and the objects per frame
+// that got a mask (people whose SINet mask eq. 4 kept).
+void BM_PortraitMasks(benchmark::State& state) {
+  const Fixture& f = fixture();
+  std::unique_ptr<PortraitSegmenter> segmenter;
+  if (f.ready) {
+    segmenter = std::make_unique<PortraitSegmenter>(
+        PortraitSegmenterSettings{.models_dir = f.settings.detector.models_dir});
+  }
+  std::vector<double> frame_ms;
+  double masked = 0.0;
+  over_frames(state, [&](const BenchFrame& frame) {
+    std::vector<Detection> detections = frame.boxes;
+    const Stopwatch clock;
+    attach_instance_masks(detections, cv::Mat(), frame.image.grey.size(), f.settings.masks,
+                          {segmenter.get(), frame.image.colour});
+    frame_ms.push_back(clock.elapsed_ms());
+    masked += static_cast<double>(std::count_if(detections.begin(), detections.end(),
+                                                [](const Detection& d) { return d.has_mask(); }));
+    benchmark::DoNotOptimize(detections.data());
+  });
+  if (!frame_ms.empty()) {
+    const TimingSummary summary = summarise(frame_ms);
+    state.counters["frame_median_ms"] = summary.median;
+    state.counters["frame_p95_ms"] = summary.p95;
+    state.counters["masked_per_frame"] = masked / static_cast<double>(frame_ms.size());
+  }
 }
 
 // The epipolar test alone, with the points `combined` judges (those in potentially dynamic
@@ -352,6 +387,7 @@ void BM_CarriedDetections(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_InstanceMasks)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PortraitMasks)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_EpipolarCombined)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_EpipolarEveryMovableBox)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Classify)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -14,6 +14,7 @@ add_library(stillslam_parsers STATIC
   ${src}/camera/pinhole_camera.cpp
   ${src}/dynamics/dynamics_settings.cpp
   ${src}/semantics/class_policy.cpp
+  ${src}/semantics/portrait_mask_settings.cpp
   ${src}/settings/setting_value.cpp
   ${src}/settings/settings_registry.cpp
   ${src}/settings/settings.cpp
@@ -25,6 +26,7 @@ add_library(stillslam_parsers STATIC
   ${src}/settings/dense_setting_keys.cpp
   ${src}/settings/viewer_setting_keys.cpp
   ${src}/settings/report_setting_keys.cpp
+  ${src}/settings/portrait_setting_keys.cpp
   ${src}/semantics/coco_classes.cpp
   ${src}/io/tum_file_list.cpp
   ${src}/io/trajectory_io.cpp

@@ -15,6 +15,7 @@
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "stillslam/semantics/detection_provider.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/semantics/object_detector.hpp"
 #include "stillslam/util/error.hpp"
@@ -326,6 +327,102 @@ TEST(PortraitMasks, AreUsedOnlyForPeopleWithoutAModelMaskOrDepth) {
   std::vector<Detection> no_segmenter{person};
   attach_instance_masks(no_segmenter, cv::Mat(), colour.size(), InstanceMaskSettings{});
   EXPECT_FALSE(no_segmenter[0].has_mask());
+}
+
+TEST(PortraitSegmenter, AnInputSizeTheExportCannotTakeIsAnErrorNamingIt) {
+  STILLSLAM_REQUIRE_SHARED(models, "models/sinet_portrait");
+  PortraitSegmenterSettings settings = shared_settings();
+  settings.input_size = {256, 256};
+  const std::string message = error_of(settings);
+  EXPECT_NE(message.find("256x256"), std::string::npos) << message;
+  EXPECT_NE(message.find("only takes 320x320"), std::string::npos) << message;
+  settings.input_size = {320, 320};  // its own size, said explicitly
+  EXPECT_EQ(error_of(settings), "no error");
+}
+
+// The detector of the wiring tests: the standing man of walking_xyz, as a box.
+class StandingManDetector final : public ObjectDetector {
+ public:
+  std::vector<Detection> detect(const cv::Mat&) override {
+    Detection person;
+    person.class_id = 0;
+    person.class_name = "person";
+    person.score = 0.9f;
+    person.box = cv::Rect2f(462, 2, 177, 470);
+    return {person};
+  }
+  [[nodiscard]] const ModelSpec& model() const override { return spec_; }
+  [[nodiscard]] const std::vector<std::string>& class_names() const override { return names_; }
+  [[nodiscard]] cv::Size input_size() const override { return {64, 64}; }
+
+ private:
+  ModelSpec spec_{};
+  std::vector<std::string> names_{"person"};
+};
+
+// What `run` wires in (make_detector_for): the detector, then eq. 4's choice per person box.
+Detection detected_person(std::unique_ptr<PortraitSegmenter> portrait, const cv::Mat& colour,
+                          const cv::Mat& depth = {}) {
+  MaskedDetector detector(std::make_unique<StandingManDetector>(), InstanceMaskSettings{},
+                          std::move(portrait));
+  double detect_ms = 0.0;
+  double masks_ms = 0.0;
+  DetectedFrame found = detector.detect({colour, depth, 1.0}, detect_ms, masks_ms);
+  EXPECT_EQ(found.detections.size(), 1U);
+  return found.detections.empty() ? Detection{} : found.detections[0];
+}
+
+// An RGB-only frame with the model present: the person box gets the segmenter's mask of its
+// crop (eq. 4 keeps it: it covers more than t_o = 0.25 of the box); on an RGB-D frame the depth
+// layer, as without a segmenter.
+TEST(PortraitMasks, AreWhatTheDetectorGivesPeopleOnFramesWithoutDepth) {
+  STILLSLAM_REQUIRE_SHARED(frame, test::kWalkingXyzFrame);
+  STILLSLAM_REQUIRE_SHARED(models, "models/sinet_portrait");
+  const cv::Mat colour = read_colour(frame / test::kWalkingXyzColour);
+  const PortraitMaskSettings settings{PortraitMaskUse::when_present, shared_settings()};
+  const Detection person = detected_person(make_portrait_segmenter(settings), colour);
+  ASSERT_TRUE(person.has_mask());
+  PortraitSegmenter reference(shared_settings());
+  const cv::Mat expected = reference.segment(colour, person.mask_roi);
+  EXPECT_EQ(cv::norm(person.mask, expected, cv::NORM_INF), 0.0);
+  const double share = static_cast<double>(cv::countNonZero(person.mask)) / person.mask_roi.area();
+  EXPECT_GT(share, 0.25);  // eq. 4's t_o: the mask, not the box
+  EXPECT_LT(share, 0.9);   // and tighter than the box
+
+  cv::Mat depth;
+  cv::imread((frame / test::kWalkingXyzDepth).string(), cv::IMREAD_UNCHANGED)
+      .convertTo(depth, CV_32F, 1.0 / 5000.0);
+  const Detection with_depth = detected_person(make_portrait_segmenter(settings), colour, depth);
+  const Detection depth_alone = detected_person(nullptr, colour, depth);
+  ASSERT_TRUE(with_depth.has_mask());
+  EXPECT_EQ(cv::norm(with_depth.mask, depth_alone.mask, cv::NORM_INF), 0.0);
+}
+
+// Without the model file: auto falls back to the box (no mask: covers() answers by the box),
+// 1 is an error naming the file, 0 never looks.
+TEST(PortraitMasks, WithoutTheModelAutoKeepsTheBoxAndOnIsAnError) {
+  STILLSLAM_REQUIRE_SHARED(frame, test::kWalkingXyzFrame);
+  const cv::Mat colour = read_colour(frame / test::kWalkingXyzColour);
+  test::TempDir empty_models;
+  PortraitMaskSettings settings{PortraitMaskUse::when_present, {.models_dir = empty_models.path()}};
+  std::unique_ptr<PortraitSegmenter> segmenter = make_portrait_segmenter(settings);
+  EXPECT_EQ(segmenter, nullptr);
+  const Detection person = detected_person(std::move(segmenter), colour);
+  EXPECT_FALSE(person.has_mask());
+  EXPECT_TRUE(covers(person, {470.0f, 460.0f}));  // a box corner: the box is the mask
+
+  settings.use = PortraitMaskUse::required;
+  try {
+    (void)make_portrait_segmenter(settings);
+    ADD_FAILURE() << "a missing model with Semantics.portraitMasks=1 must be an error";
+  } catch (const Error& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find((empty_models.path() / "sinet_portrait" / "SINet.onnx").string()),
+              std::string::npos)
+        << message;
+  }
+  settings.use = PortraitMaskUse::off;
+  EXPECT_EQ(make_portrait_segmenter(settings), nullptr);
 }
 
 }  // namespace

@@ -166,7 +166,8 @@ std::unique_ptr<FrameObjectDetector> make_detector_for(const DynamicRejectionSet
   if (settings.detector.model == kDepthSegmentsModel) {
     return std::make_unique<DepthSegmentDetector>(settings.masks.segments);
   }
-  return std::make_unique<MaskedDetector>(make_detector(settings.detector), settings.masks);
+  return std::make_unique<MaskedDetector>(make_detector(settings.detector), settings.masks,
+                                          make_portrait_segmenter(settings.portrait));
 }
 
 }  // namespace stillslam

@@ -19,6 +19,7 @@
 #include "stillslam/semantics/detection_provider.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/semantics/object_detector.hpp"
+#include "stillslam/semantics/portrait_mask_settings.hpp"
 
 namespace stillslam {
 
@@ -26,6 +27,7 @@ struct DynamicRejectionSettings {
   DetectorSettings detector;
   ClassPolicy policy = ClassPolicy::ypl();
   InstanceMaskSettings masks;
+  PortraitMaskSettings portrait;  // people's masks on frames without depth
   DynamicsSettings dynamics;
 };
 
@@ -86,7 +88,8 @@ class DynamicRejection {
 };
 
 // The detector the settings name when the strategy needs one, else null: the network with its
-// instance masks, or with Semantics.model=depth_segments the depth proposals.
+// instance masks (and the portrait segmenter settings.portrait asks for), or with
+// Semantics.model=depth_segments the depth proposals.
 [[nodiscard]] std::unique_ptr<FrameObjectDetector> make_detector_for(
     const DynamicRejectionSettings& settings);
 

@@ -13,6 +13,7 @@ target_sources(stillslam PRIVATE
   model_registry.cpp
   nms.cpp
   object_detector.cpp
+  portrait_mask_settings.cpp
   portrait_segmenter.cpp
   sha256.cpp
   depth_segments.cpp)

@@ -6,8 +6,9 @@
 
 namespace stillslam {
 
-MaskedDetector::MaskedDetector(std::unique_ptr<ObjectDetector> detector, InstanceMaskSettings masks)
-    : detector_(std::move(detector)), masks_(std::move(masks)) {}
+MaskedDetector::MaskedDetector(std::unique_ptr<ObjectDetector> detector, InstanceMaskSettings masks,
+                               std::unique_ptr<PortraitSegmenter> portrait)
+    : detector_(std::move(detector)), masks_(std::move(masks)), portrait_(std::move(portrait)) {}
 
 DetectedFrame MaskedDetector::detect(const DetectionFrame& frame, double& detect_ms,
                                      double& masks_ms) {
@@ -16,7 +17,8 @@ DetectedFrame MaskedDetector::detect(const DetectionFrame& frame, double& detect
   result.detections = detector_->detect(frame.colour);
   detect_ms = clock.elapsed_ms();
   clock.restart();
-  attach_instance_masks(result.detections, frame.depth, frame.colour.size(), masks_);
+  attach_instance_masks(result.detections, frame.depth, frame.colour.size(), masks_,
+                        {portrait_.get(), frame.colour});
   masks_ms = clock.elapsed_ms();
   result.timestamp = frame.timestamp;
   result.depth = frame.depth;

@@ -21,6 +21,7 @@
 #include "stillslam/semantics/detection.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/semantics/object_detector.hpp"
+#include "stillslam/semantics/portrait_segmenter.hpp"
 
 namespace stillslam {
 
@@ -60,15 +61,19 @@ class FrameObjectDetector {
                                double& masks_ms) = 0;
 };
 
-// The network, then the instance masks on the same frame's depth.
+// The network, then the instance masks on the same frame's depth; on a frame without depth,
+// people's masks from `portrait` when given (eq. 4 then picks it or the box). Both run on
+// the thread that calls detect(): the detection thread in real-time mode.
 class MaskedDetector final : public FrameObjectDetector {
  public:
-  MaskedDetector(std::unique_ptr<ObjectDetector> detector, InstanceMaskSettings masks);
+  MaskedDetector(std::unique_ptr<ObjectDetector> detector, InstanceMaskSettings masks,
+                 std::unique_ptr<PortraitSegmenter> portrait = nullptr);
   DetectedFrame detect(const DetectionFrame& frame, double& detect_ms, double& masks_ms) override;
 
  private:
   std::unique_ptr<ObjectDetector> detector_;
   InstanceMaskSettings masks_;
+  std::unique_ptr<PortraitSegmenter> portrait_;  // null: boxes where there is no depth
 };
 
 // No network: the frame's depth cut into object-sized surfaces (semantics/depth_segments.hpp),

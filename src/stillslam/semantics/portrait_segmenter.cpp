@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <spdlog/spdlog.h>
 #include <opencv2/imgproc.hpp>
 
 #include "stillslam/semantics/dnn_net.hpp"
@@ -17,6 +18,24 @@ cv::Rect crop_around(const cv::Rect& box, double margin, cv::Size image_size) {
   const int dy = static_cast<int>(std::lround(box.height * margin));
   const cv::Rect grown(box.x - dx, box.y - dy, box.width + 2 * dx, box.height + 2 * dy);
   return grown & cv::Rect({0, 0}, image_size);
+}
+
+// The spec with the input size the settings ask for; the same checks as the detectors' sizes.
+SegmenterSpec with_input_size(SegmenterSpec spec, cv::Size requested) {
+  if (requested == cv::Size() || requested == spec.input_size) {
+    return spec;
+  }
+  const std::string what = "person segmenter input size " + std::to_string(requested.width) + "x" +
+                           std::to_string(requested.height) + " for model " + spec.name;
+  if (spec.fixed_input_size) {
+    throw Error(what + ": this export only takes " + std::to_string(spec.input_size.width) + "x" +
+                std::to_string(spec.input_size.height));
+  }
+  if (requested.width <= 0 || requested.height <= 0) {
+    throw Error(what + ": width and height must be positive");
+  }
+  spec.input_size = requested;
+  return spec;
 }
 
 }  // namespace
@@ -59,13 +78,36 @@ cv::Mat person_probability(const cv::Mat& logits, int person_channel) {
   return person.reshape(1, rows);
 }
 
+std::filesystem::path portrait_network_path(const PortraitSegmenterSettings& settings) {
+  const SegmenterSpec spec = find_segmenter(settings.model);
+  return (settings.models_dir.empty() ? default_models_dir() : settings.models_dir) / spec.name /
+         spec.network.name;
+}
+
 PortraitSegmenter::PortraitSegmenter(const PortraitSegmenterSettings& settings)
-    : spec_(find_segmenter(settings.model)), settings_(settings) {
-  const std::filesystem::path network_path =
-      (settings.models_dir.empty() ? default_models_dir() : settings.models_dir) / spec_.name /
-      spec_.network.name;
+    : spec_(with_input_size(find_segmenter(settings.model), settings.input_size)),
+      settings_(settings) {
+  const std::filesystem::path network_path = portrait_network_path(settings);
   check_model_file(network_path, spec_.network, settings.verify_checksums);
   net_ = read_cpu_net(network_path);
+}
+
+std::unique_ptr<PortraitSegmenter> make_portrait_segmenter(const PortraitMaskSettings& settings) {
+  if (settings.use == PortraitMaskUse::off) {
+    return nullptr;
+  }
+  if (settings.use == PortraitMaskUse::when_present) {
+    const std::filesystem::path network = portrait_network_path(settings.segmenter);
+    std::error_code ignored;
+    if (!std::filesystem::is_regular_file(network, ignored)) {
+      spdlog::warn(
+          "{}: person segmenter model not found; on frames without depth people keep their "
+          "boxes as masks (Semantics.portraitMasks=0 silences this, =1 makes it an error)",
+          network.string());
+      return nullptr;
+    }
+  }
+  return std::make_unique<PortraitSegmenter>(settings.segmenter);
 }
 
 cv::Mat PortraitSegmenter::segment(const cv::Mat& image, const cv::Rect& box) {

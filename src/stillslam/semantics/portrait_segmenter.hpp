@@ -6,27 +6,15 @@
 //
 // Threads: like the detectors, it never calls cv::setNumThreads (see object_detector.hpp).
 #include <filesystem>
-#include <string>
+#include <memory>
 
 #include <opencv2/core.hpp>
 #include <opencv2/dnn.hpp>
 
 #include "stillslam/semantics/model_registry.hpp"
+#include "stillslam/semantics/portrait_mask_settings.hpp"
 
 namespace stillslam {
-
-struct PortraitSegmenterSettings {
-  std::string model = "sinet_portrait";  // a name from segmenter_registry()
-  std::filesystem::path models_dir{};    // empty = default_models_dir()
-  bool verify_checksums = true;          // sha256 of the network before loading
-  // The crop grows by this share of the box's width and height on every side (clipped to the
-  // image): the portrait model wants some background around the person to tell them apart.
-  // On walking_xyz 0.1 cut too tight (IoU 0.66 / 0.79), 0.2 to 0.35 did alike (0.70-0.80 /
-  // 0.85-0.92); 0.25 is the middle of that range, not its best single value.
-  double margin = 0.25;
-  // A pixel is the person's when softmax(logits)[person] exceeds this.
-  double person_probability = 0.5;
-};
 
 // The network input for `crop` (CV_8UC3 BGR): stretched to spec.input_size,
 // ((bgr - mean) / std) * pixel_scale, NCHW float.
@@ -54,5 +42,15 @@ class PortraitSegmenter {
   PortraitSegmenterSettings settings_;
   cv::dnn::Net net_;
 };
+
+// The network file `settings` names: <models dir>/<model>/<network file>.
+[[nodiscard]] std::filesystem::path portrait_network_path(
+    const PortraitSegmenterSettings& settings);
+
+// The segmenter `settings.use` asks for, or null: off; or when_present and the model file is
+// absent (logged once: people then keep their boxes on frames without depth). Throws as the
+// constructor does otherwise (a corrupt file is an error even when_present).
+[[nodiscard]] std::unique_ptr<PortraitSegmenter> make_portrait_segmenter(
+    const PortraitMaskSettings& settings);
 
 }  // namespace stillslam

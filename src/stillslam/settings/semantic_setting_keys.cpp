@@ -13,8 +13,6 @@ namespace {
 
 using namespace setting_keys;  // NOLINT(google-build-using-namespace): the table's vocabulary
 
-constexpr Rule<double> kOpenUnitInterval{[](double x) { return x > 0.0 && x < 1.0; },
-                                         "must be in (0, 1)"};
 constexpr Rule<double> kSigmoidRange{[](double x) { return x >= 0.5 && x < 1.0; },
                                      "must be in [0.5, 1): eq. 4 gives T > 0.5"};
 

@@ -113,6 +113,8 @@ SettingKey choice_key(std::string name, std::string help, std::string choices, F
 
 inline constexpr Rule<double> kUnitInterval{[](double x) { return x >= 0.0 && x <= 1.0; },
                                             "must be in [0, 1]"};
+inline constexpr Rule<double> kOpenUnitInterval{[](double x) { return x > 0.0 && x < 1.0; },
+                                                "must be in (0, 1)"};
 
 }  // namespace setting_keys
 
@@ -136,5 +138,8 @@ std::vector<SettingKey> line_setting_keys();
 
 // The Dense.* keys (dense_setting_keys.cpp).
 std::vector<SettingKey> dense_setting_keys();
+
+// The Semantics.portrait* keys (portrait_setting_keys.cpp).
+std::vector<SettingKey> portrait_setting_keys();
 
 }  // namespace stillslam

@@ -21,6 +21,7 @@
 #include "stillslam/semantics/class_policy.hpp"
 #include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/semantics/object_detector.hpp"
+#include "stillslam/semantics/portrait_mask_settings.hpp"
 #include "stillslam/tracking/monocular_initializer_settings.hpp"
 #include "stillslam/viewer/viewer_settings.hpp"
 
@@ -125,9 +126,10 @@ struct Settings {
   DetectorSettings detector;
   ClassPolicy class_policy = ClassPolicy::ypl();
   InstanceMaskSettings masks;
-  DynamicsSettings dynamics;  // Dynamics.*
-  DeblurSettings enhance;     // Enhance.*: image enhancement before tracking
-  LineSettings lines;         // Lines.*: line features (YPL-SLAM), off by default
+  PortraitMaskSettings portrait;  // Semantics.portrait*: people's masks on frames without depth
+  DynamicsSettings dynamics;      // Dynamics.*
+  DeblurSettings enhance;         // Enhance.*: image enhancement before tracking
+  LineSettings lines;             // Lines.*: line features (YPL-SLAM), off by default
   MonocularInitializerSettings monocular_initializer;  // Initializer.*: monocular runs
   DenseSettings dense;    // Dense.*: the dense map after the run, off by default
   ViewerSettings viewer;  // Viewer.*: the browser viewer (run --viewer)

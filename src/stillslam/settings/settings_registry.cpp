@@ -319,9 +319,9 @@ std::vector<SettingKey> make_keys() {
       "RgbdOdometry.maxPointsPartPercent",
       "percent of the image's pixels used as odometry points, 1..100", kPercent,
       [](auto& s) -> auto& { return s.rgbd_odometry.max_points_part_percent; }));
-  for (auto* group :
-       {&stereo_setting_keys, &semantic_setting_keys, &enhance_setting_keys, &line_setting_keys,
-        &monocular_setting_keys, &dense_setting_keys, &viewer_setting_keys, &report_setting_keys}) {
+  for (auto* group : {&stereo_setting_keys, &semantic_setting_keys, &enhance_setting_keys,
+                      &line_setting_keys, &monocular_setting_keys, &dense_setting_keys,
+                      &viewer_setting_keys, &report_setting_keys, &portrait_setting_keys}) {
     for (SettingKey& key : (*group)()) {
       keys.push_back(std::move(key));
     }

@@ -45,6 +45,10 @@ DynamicRejectionSettings rejection_settings(const Settings& settings) {
   rejection.detector = settings.detector;
   rejection.policy = settings.class_policy;
   rejection.masks = settings.masks;
+  rejection.portrait = settings.portrait;
+  // One models folder for every network (Semantics.modelsDir).
+  rejection.portrait.segmenter.models_dir = settings.detector.models_dir;
+  rejection.portrait.segmenter.verify_checksums = settings.detector.verify_checksums;
   rejection.dynamics = settings.dynamics;
   return rejection;
 }
@@ -72,6 +76,11 @@ std::unique_ptr<RgbdTracker> make_tracker(const Settings& settings, bool determi
       slam.loop.enabled = settings.run.loop_closing;
       slam.mapping.final_global_ba = settings.run.final_bundle_adjustment;
       slam.rejection = rejection_settings(settings);
+      if (sensor == SensorKind::rgbd) {
+        // Every RGB-D frame has its depth image, whose layer is eq. 4's segmentation there:
+        // the segmenter would never run (instance_masks.hpp).
+        slam.rejection.portrait.use = PortraitMaskUse::off;
+      }
       slam.enhance = settings.enhance;
       slam.persistence = persistence;
       slam.persistence.session_reloc_frames = settings.run.session_reloc_frames;
