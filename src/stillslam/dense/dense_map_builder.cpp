@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
+#include "stillslam/dense/free_space_check.hpp"
 #include "stillslam/dense/keyframe_images.hpp"
 #include "stillslam/dense/occupancy_map.hpp"
 #include "stillslam/dense/point_cloud_ply.hpp"
@@ -17,15 +18,47 @@
 namespace stillslam {
 namespace {
 
-std::optional<DenseFrame> dense_frame(const KeyframeImages& images, const KeyframeRecord& keyframe,
-                                      const DenseSettings& settings) {
-  std::optional<RgbdFrame> frame = images.load(keyframe.timestamp);
-  if (!frame) {
-    return std::nullopt;
-  }
-  const cv::Mat mask = keyframe.dynamic_mask.decode(frame->depth.size());
-  return DenseFrame{frame->colour, static_depth(frame->depth, mask, settings),
+// The keyframe as it is fused: its images with the depth under `removed` (its dynamic mask and
+// its transient readings, grown by Dense.maskDilation) left out.
+DenseFrame dense_frame(const RgbdFrame& frame, const KeyframeRecord& keyframe,
+                       const RunLengthMask& removed, const DenseSettings& settings) {
+  return DenseFrame{frame.colour,
+                    static_depth(frame.depth, removed.decode(frame.depth.size()), settings),
                     keyframe.camera_to_world};
+}
+
+// Every readable keyframe's depth as a witness of the free-space check; per keyframe its view
+// number, or nullopt when its images could not be read.
+std::vector<std::optional<std::size_t>> add_witnesses(const KeyframeImages& images,
+                                                      const std::vector<KeyframeRecord>& keyframes,
+                                                      FreeSpaceCheck& check) {
+  std::vector<std::optional<std::size_t>> views;
+  for (const KeyframeRecord& keyframe : keyframes) {
+    const std::optional<RgbdFrame> frame = images.load(keyframe.timestamp);
+    views.push_back(frame ? std::optional(check.views()) : std::nullopt);
+    if (frame) {
+      check.add_view(frame->depth, keyframe.camera_to_world);
+    }
+  }
+  return views;
+}
+
+// What of the keyframe stays out of the map: its dynamic mask and, when the check runs, the
+// readings (left after that mask) other keyframes see through.
+RunLengthMask removed_pixels(const RgbdFrame& frame, const KeyframeRecord& keyframe,
+                             const FreeSpaceCheck* check, std::optional<std::size_t> view,
+                             const DenseSettings& settings, DenseMapReport& report) {
+  cv::Mat removed = keyframe.dynamic_mask.decode(frame.depth.size());
+  if (check == nullptr || !view) {
+    return RunLengthMask::encode(removed);
+  }
+  const cv::Mat transient =
+      check->transient_mask(*view, static_depth(frame.depth, removed, settings));
+  const int transient_pixels = cv::countNonZero(transient);
+  report.transient_pixels += static_cast<std::size_t>(transient_pixels);
+  report.transient_keyframes += transient_pixels > 0 ? 1 : 0;
+  cv::bitwise_or(removed, transient, removed);
+  return RunLengthMask::encode(removed);
 }
 
 double median(const std::vector<double>& values) {
@@ -44,23 +77,40 @@ DenseMapReport build_dense_map(const FrameSequence& frames,
   const KeyframeImages images(frames, rig);
 
   Stopwatch clock;
+  std::optional<FreeSpaceCheck> check;
+  std::vector<std::optional<std::size_t>> views(keyframes.size());
+  if (settings.free_space.enabled) {
+    check.emplace(settings.free_space, rig.camera);
+    views = add_witnesses(images, keyframes, *check);
+  }
+  report.witness_seconds = clock.elapsed_ms() / 1000.0;
+
+  clock.restart();
   TsdfSurface surface(settings, rig.camera);
   OccupancyMap occupancy(settings, rig.camera);
+  std::vector<RunLengthMask> removed(keyframes.size());  // kept for the colour pass
   std::vector<double> read_ms;
+  std::vector<double> check_ms;
   std::vector<double> tsdf_ms;
   std::vector<double> octomap_ms;
-  for (const KeyframeRecord& keyframe : keyframes) {
+  for (std::size_t i = 0; i < keyframes.size(); ++i) {
+    const KeyframeRecord& keyframe = keyframes[i];
     Stopwatch step;
-    const std::optional<DenseFrame> frame = dense_frame(images, keyframe, settings);
-    if (!frame) {
+    const std::optional<RgbdFrame> images_of_keyframe = images.load(keyframe.timestamp);
+    if (!images_of_keyframe) {
       continue;
     }
     read_ms.push_back(step.elapsed_ms());
     step.restart();
-    surface.integrate(*frame);
+    removed[i] = removed_pixels(*images_of_keyframe, keyframe, check ? &*check : nullptr, views[i],
+                                settings, report);
+    const DenseFrame frame = dense_frame(*images_of_keyframe, keyframe, removed[i], settings);
+    check_ms.push_back(step.elapsed_ms());
+    step.restart();
+    surface.integrate(frame);
     tsdf_ms.push_back(step.elapsed_ms());
     step.restart();
-    occupancy.insert(*frame);
+    occupancy.insert(frame);
     octomap_ms.push_back(step.elapsed_ms());
     ++report.keyframes;
     report.masked_keyframes += keyframe.dynamic_mask.any_set() ? 1 : 0;
@@ -70,6 +120,7 @@ DenseMapReport build_dense_map(const FrameSequence& frames,
   }
   report.fuse_seconds = clock.elapsed_ms() / 1000.0;
   report.read_ms_median = median(read_ms);
+  report.mask_ms_median = median(check_ms);
   report.tsdf_ms_median = median(tsdf_ms);
   report.octomap_ms_median = median(octomap_ms);
 
@@ -79,9 +130,9 @@ DenseMapReport build_dense_map(const FrameSequence& frames,
 
   clock.restart();
   SurfaceColouring colouring(cloud, rig.camera, settings.truncation);
-  for (const KeyframeRecord& keyframe : keyframes) {
-    if (const std::optional<DenseFrame> frame = dense_frame(images, keyframe, settings)) {
-      colouring.add(*frame);
+  for (std::size_t i = 0; i < keyframes.size(); ++i) {
+    if (const std::optional<RgbdFrame> frame = images.load(keyframes[i].timestamp)) {
+      colouring.add(dense_frame(*frame, keyframes[i], removed[i], settings));
     }
   }
   cloud.colours = colouring.colours();
@@ -97,9 +148,10 @@ DenseMapReport build_dense_map(const FrameSequence& frames,
   report.total_seconds = total.elapsed_ms() / 1000.0;
   report.peak_resident_mib = peak_known ? peak_resident_mib() : 0.0;
   spdlog::info(
-      "dense map: {} keyframes ({} masked), {} surface points, {} occupied leaves, {:.1f} s",
-      report.keyframes, report.masked_keyframes, report.surface_points, report.occupied_leaves,
-      report.total_seconds);
+      "dense map: {} keyframes ({} masked, {} with transient readings), {} surface points, {} "
+      "occupied leaves, {:.1f} s",
+      report.keyframes, report.masked_keyframes, report.transient_keyframes, report.surface_points,
+      report.occupied_leaves, report.total_seconds);
   return report;
 }
 
@@ -110,7 +162,11 @@ void write_dense_map_report(const std::filesystem::path& file, const DenseMapRep
                             {"coloured_points", report.coloured_points},
                             {"occupied_leaves", report.occupied_leaves},
                             {"fuse_seconds", report.fuse_seconds},
+                            {"transient_keyframes", report.transient_keyframes},
+                            {"transient_pixels", report.transient_pixels},
+                            {"witness_seconds", report.witness_seconds},
                             {"read_ms_median", report.read_ms_median},
+                            {"mask_ms_median", report.mask_ms_median},
                             {"tsdf_ms_median", report.tsdf_ms_median},
                             {"octomap_ms_median", report.octomap_ms_median},
                             {"colour_seconds", report.colour_seconds},

@@ -3,6 +3,37 @@
 // for TUM-like RGB-D (Kinect v1 / Xtion at 640 x 480 in rooms a few metres across).
 namespace stillslam {
 
+// The free-space check (dense/free_space_check.hpp): a keyframe's depth reading is transient
+// when other keyframes see clearly behind it, through the place it claims is occupied.
+struct FreeSpaceSettings {
+  // Dense.freeSpaceCheck: 1 = leave the transient readings out of the map, alongside the
+  // dynamic masks (and independent of the detector); 0 = the dynamic masks alone.
+  bool enabled = true;
+  // Dense.freeSpaceViews: a reading is transient when at least this many other keyframes see
+  // through it. One view can be wrong (its pose, a mixed pixel at an edge); two that agree are
+  // two looks at an empty place.
+  int min_views = 2;
+  // Dense.freeSpaceWitnesses: each keyframe is compared with at most this many others, those
+  // that see the largest share of its points (the covisible ones, whatever their time).
+  int max_witnesses = 12;
+  // Dense.freeSpaceOverlap: ... and only with those that see at least this share of them.
+  double min_overlap = 0.2;
+  // Dense.freeSpaceMargin (m): "clearly behind" is behind by more than this plus
+  // freeSpaceSigmas depth-noise sigmas. 5 cm is twice the keyframes' pose error on the TUM-like
+  // sequences (ATE ~2-3 cm), so a static surface is not pushed through itself by pose error.
+  double margin = 0.05;
+  // Dense.freeSpaceSigmas: the axial noise of the witness's reading at its depth
+  // (camera/depth_noise.hpp); 3 sigmas leave 0.3 % of a surface's readings over the line.
+  double noise_sigmas = 3.0;
+  // Dense.freeSpaceWindow (px): the witness's nearest reading within this many pixels of the
+  // projection is the one compared, so an occlusion edge a few pixels off (pose error, depth
+  // registration) is not taken for a view through; the dynamic masks' dilation, 4 px.
+  int window_px = 4;
+  // Dense.freeSpacePixelStep: the check runs on every n-th pixel each way (witness depth is
+  // kept at that resolution, 2 bytes a pixel); a person is hundreds of pixels wide.
+  int pixel_step = 2;
+};
+
 struct DenseSettings {
   // Dense.enabled (`run --dense-map`): fuse the keyframes into a TSDF and an OctoMap after the
   // final bundle adjustment and write dense_map.ply and dense_map.bt.
@@ -30,6 +61,8 @@ struct DenseSettings {
   // removed: a person's outline in the depth image sits a few pixels off the colour image's
   // (registration, mixed pixels at depth edges).
   int mask_dilation_px = 4;
+  // Dense.freeSpace*: the keyframes' own evidence of what moved.
+  FreeSpaceSettings free_space;
 };
 
 }  // namespace stillslam

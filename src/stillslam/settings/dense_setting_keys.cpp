@@ -38,6 +38,39 @@ std::vector<SettingKey> dense_setting_keys() {
       "Dense.maskDilation",
       "pixels the dynamic masks are grown by before their depth is removed, >= 0", kNonNegative,
       [](auto& s) -> auto& { return s.dense.mask_dilation_px; }));
+  keys.push_back(flag_key(
+      "Dense.freeSpaceCheck",
+      "1 = leave out depth readings that other keyframes see through (transient: what moved), "
+      "alongside the dynamic masks (default); 0 = the dynamic masks alone",
+      [](auto& s) -> auto& { return s.dense.free_space.enabled; }));
+  keys.push_back(int_key(
+      "Dense.freeSpaceViews",
+      "other keyframes that must see through a reading for it to be left out, >= 1", kAtLeastOne,
+      [](auto& s) -> auto& { return s.dense.free_space.min_views; }));
+  keys.push_back(int_key(
+      "Dense.freeSpaceWitnesses",
+      "keyframes each keyframe is checked against (those seeing most of it), >= 1", kAtLeastOne,
+      [](auto& s) -> auto& { return s.dense.free_space.max_witnesses; }));
+  keys.push_back(real_key(
+      "Dense.freeSpaceOverlap", {},
+      "share of a keyframe's points another must see to be checked against, in [0, 1]",
+      kUnitInterval, [](auto& s) -> auto& { return s.dense.free_space.min_overlap; }));
+  keys.push_back(real_key(
+      "Dense.freeSpaceMargin", {},
+      "metres a witness's reading must lie behind a point (plus the noise term) to see "
+      "through it, >= 0",
+      kNonNegativeReal, [](auto& s) -> auto& { return s.dense.free_space.margin; }));
+  keys.push_back(real_key(
+      "Dense.freeSpaceSigmas", {},
+      "depth-noise sigmas (at the witness's depth) added to Dense.freeSpaceMargin, >= 0",
+      kNonNegativeReal, [](auto& s) -> auto& { return s.dense.free_space.noise_sigmas; }));
+  keys.push_back(int_key(
+      "Dense.freeSpaceWindow",
+      "pixels around a projection whose nearest witness reading is compared, >= 0", kNonNegative,
+      [](auto& s) -> auto& { return s.dense.free_space.window_px; }));
+  keys.push_back(int_key(
+      "Dense.freeSpacePixelStep", "the free-space check runs on every n-th pixel each way, >= 1",
+      kAtLeastOne, [](auto& s) -> auto& { return s.dense.free_space.pixel_step; }));
   return keys;
 }
 

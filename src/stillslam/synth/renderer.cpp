@@ -9,6 +9,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "stillslam/camera/depth_noise.hpp"
 #include "stillslam/synth/random.hpp"
 
 namespace stillslam::synth {
@@ -197,7 +198,7 @@ double noisy_depth(double z, double cosine, const DepthNoiseSettings& noise, std
     return 0.0;
   }
   RandomStream random(key);
-  const double sigma = noise.sigma_base + noise.sigma_quadratic * (z - 0.4) * (z - 0.4);
+  const double sigma = axial_depth_sigma(z, noise.sigma_base, noise.sigma_quadratic);
   double reading = z + sigma * random.normal();
   if (noise.disparity_step > 0.0 && reading > 0.0) {
     const double disparity = noise.disparity_bf / reading;

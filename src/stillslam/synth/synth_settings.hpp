@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "stillslam/camera/depth_noise.hpp"
 #include "stillslam/camera/pinhole_camera.hpp"
 
 namespace stillslam::synth {
@@ -32,16 +33,16 @@ std::string_view to_string(SynthScenario scenario);
 SynthScenario parse_scenario(std::string_view name);
 
 // Kinect-like depth errors, off by default (exact depth). The axial noise model is
-// sigma(z) = base + quadratic * (z - 0.4)^2 metres (Nguyen, Izadi, Lovell 2012, eq. 7);
+// sigma(z) = base + quadratic * (z - 0.4)^2 metres (camera/depth_noise.hpp);
 // quantisation is that of a structured-light sensor, uniform in disparity d = bf / z.
 struct DepthNoiseSettings {
   bool enabled = false;
-  double sigma_base = 0.0012;           // m
-  double sigma_quadratic = 0.0019;      // m per m^2
-  double disparity_bf = 0.075 * 580.0;  // Kinect v1 baseline (m) times focal (px)
-  double disparity_step = 1.0 / 8.0;    // px: the Kinect reports 1/8-pixel disparities
-  double min_depth = 0.45;              // m: closer surfaces read as 0
-  double grazing_cosine = 0.1;          // |cos(view, normal)| below this reads as 0
+  double sigma_base = kKinectSigmaBase;            // m
+  double sigma_quadratic = kKinectSigmaQuadratic;  // m per m^2
+  double disparity_bf = 0.075 * 580.0;             // Kinect v1 baseline (m) times focal (px)
+  double disparity_step = 1.0 / 8.0;               // px: the Kinect reports 1/8-pixel disparities
+  double min_depth = 0.45;                         // m: closer surfaces read as 0
+  double grazing_cosine = 0.1;                     // |cos(view, normal)| below this reads as 0
 };
 
 // How the sequence is written: TUM RGB-D (colour, depth) or EuRoC stereo (grey cam0/cam1).
