@@ -3,7 +3,8 @@
 // dense_map.bt, dense_map.ply) and the dataset's ground-truth masks (dynaug's masks.txt), and
 // prints the share of the people's 3-D points (ground-truth moving pixels of each keyframe,
 // back-projected with its estimated pose, see dense/people_in_map.hpp) that lie in an occupied
-// OctoMap leaf and on the TSDF surface. A plain program: one JSON object on stdout.
+// OctoMap leaf and on the TSDF surface, and the share of the still scene's points (the other
+// pixels) that found a surface point. A plain program: one JSON object on stdout.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -58,7 +59,10 @@ int main(int argc, char** argv) {
                                 {"in_occupied_leaf", people.in_occupied_leaf},
                                 {"on_tsdf_surface", people.on_surface},
                                 {"octomap_share", people.occupied_share()},
-                                {"tsdf_share", people.surface_share()}};
+                                {"tsdf_share", people.surface_share()},
+                                {"static_points", people.static_points},
+                                {"static_on_tsdf_surface", people.static_on_surface},
+                                {"static_tsdf_share", people.static_surface_share()}};
     std::cout << result.dump() << '\n';
   } catch (const std::exception& error) {
     std::cerr << "dense_people_bench: " << error.what() << '\n';

@@ -50,7 +50,8 @@ class DenseMapOfTheDynamicRoom : public ::testing::Test {
     temp_ = nullptr;
   }
 
-  static DenseRun build(bool with_masks, const std::string& name) {
+  // `free_space`: Dense.freeSpaceCheck.
+  static DenseRun build(bool with_masks, bool free_space, const std::string& name) {
     const fs::path room = *temp_ / "room";
     const fs::path out = *temp_ / name;
     fs::create_directories(out);
@@ -72,7 +73,8 @@ class DenseMapOfTheDynamicRoom : public ::testing::Test {
           {pose.timestamp, pose.pose,
            with_masks ? RunLengthMask::encode(masks->load(pose.timestamp)) : RunLengthMask()});
     }
-    const DenseSettings settings;
+    DenseSettings settings;
+    settings.free_space.enabled = free_space;
     DenseRun run;
     run.report = build_dense_map(frames, records, rig, settings, out);
     const SurfaceCloud cloud = read_ply(out / "dense_map.ply");
@@ -90,8 +92,8 @@ class DenseMapOfTheDynamicRoom : public ::testing::Test {
 test::TempDir* DenseMapOfTheDynamicRoom::temp_ = nullptr;
 
 TEST_F(DenseMapOfTheDynamicRoom, PeopleStayOutWithTheirMasksAndGoInWithout) {
-  const DenseRun masked = build(true, "masked");
-  const DenseRun unmasked = build(false, "unmasked");
+  const DenseRun masked = build(true, false, "masked");
+  const DenseRun unmasked = build(false, false, "unmasked");
   const std::size_t keyframes = (kFrames + kKeyframeStep - 1) / kKeyframeStep;
   for (const DenseRun* run : {&masked, &unmasked}) {
     EXPECT_EQ(run->report.keyframes, keyframes);
@@ -113,6 +115,36 @@ TEST_F(DenseMapOfTheDynamicRoom, PeopleStayOutWithTheirMasksAndGoInWithout) {
   EXPECT_LE(masked.people.surface_share(), 0.01);
   EXPECT_GE(unmasked.people.occupied_share(), 0.2);
   EXPECT_GE(unmasked.people.surface_share(), 0.2);
+  EXPECT_EQ(masked.report.transient_keyframes, 0U);  // the check was off
+}
+
+TEST_F(DenseMapOfTheDynamicRoom, TheFreeSpaceCheckRemovesWhatOthersSawThroughAndKeepsTheRoom) {
+  const DenseRun unmasked = build(false, false, "without");
+  const DenseRun checked = build(false, true, "checked");
+  const DenseRun both = build(true, true, "both");
+  std::cout << "people's points in the map, no masks without / with the free-space check: "
+            << "octomap " << unmasked.people.occupied_share() << " / "
+            << checked.people.occupied_share() << ", tsdf surface "
+            << unmasked.people.surface_share() << " / " << checked.people.surface_share()
+            << "; masks and check: " << both.people.occupied_share() << " / "
+            << both.people.surface_share() << "; still points on the surface "
+            << unmasked.people.static_surface_share() << " / "
+            << checked.people.static_surface_share() << " / " << both.people.static_surface_share()
+            << "; surface points " << unmasked.report.surface_points << " / "
+            << checked.report.surface_points << " / " << both.report.surface_points << "\n";
+  EXPECT_GT(checked.report.transient_keyframes, 0U);
+  EXPECT_GT(checked.report.transient_pixels, 0U);
+  // Part of the people is gone by the keyframes' evidence alone (measured: 82 % -> 64 % of
+  // their points in an occupied leaf, 98 % -> 77 % on the surface)...
+  EXPECT_LE(checked.people.occupied_share(), 0.9 * unmasked.people.occupied_share());
+  EXPECT_LE(checked.people.surface_share(), 0.9 * unmasked.people.surface_share());
+  // ... with the masks too, no more of them than with the masks alone (the first test: 1 %).
+  EXPECT_LE(both.people.occupied_share(), 0.01);
+  EXPECT_LE(both.people.surface_share(), 0.01);
+  // The walls stay: the still scene's points find the surface as often (within 1 point in 100).
+  ASSERT_GT(unmasked.people.static_points, 100000U);
+  EXPECT_GE(checked.people.static_surface_share(), unmasked.people.static_surface_share() - 0.01);
+  EXPECT_GE(both.people.static_surface_share(), unmasked.people.static_surface_share() - 0.01);
 }
 
 }  // namespace
