@@ -1,8 +1,9 @@
 // Is it the kernel or the deconvolution? On a blurred copy written by `stillslam blur` (whose
-// blur the ground truth made), each pair of consecutive frames is matched three ways: the sharp
-// original, the blurred copy, and the copy deblurred by the motion deblurrer with the
-// ground-truth velocity (the kernel the run would draw if its prediction were exact). A match
-// counts when its keypoint, lifted with the first frame's depth and moved by the ground-truth
+// blur the ground truth made), each pair of consecutive frames is matched four ways: the sharp
+// original, the blurred copy, the copy deblurred by the motion deblurrer with the ground-truth
+// velocity (the kernel the run would draw if its prediction were exact), and with the
+// constant-velocity prediction the tracker makes, from the true poses of the two frames before. A
+// match counts when its keypoint, lifted with the first frame's depth and moved by the ground-truth
 // motion, lands within 3 px of its partner: correct matches per pair, medians over the pairs.
 // If the exact kernel does not raise them above the blurred frames', the deconvolution itself
 // costs what it should win.
@@ -68,6 +69,21 @@ std::optional<Vector6d> true_velocity(const Trajectory& truth, double time) {
   return (after->inverse() * *before).log() / (2.0 * kStep);
 }
 
+// The motion from frame `from` to frame `to` per second, from exact poses. For frame k, (k-2,
+// k-1) is the tracker's constant-velocity prediction; (k-1, k) is what a second pass would have
+// once frame k is tracked.
+std::optional<Vector6d> frame_motion(const Trajectory& truth,
+                                     const std::vector<RgbdFrameRecord>& records, std::size_t from,
+                                     std::size_t to) {
+  const auto older = pose_at(truth, records[from].timestamp);
+  const auto newer = pose_at(truth, records[to].timestamp);
+  const double interval = records[to].timestamp - records[from].timestamp;
+  if (!older || !newer || !(interval > 0.0)) {
+    return std::nullopt;
+  }
+  return (newer->inverse() * *older).log() / interval;
+}
+
 struct Described {
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;
@@ -115,7 +131,7 @@ int correct_matches(const Described& a, const Described& b, const cv::Mat& depth
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"deblur_oracle: matches on sharp, blurred and exactly-deblurred frame pairs"};
+  CLI::App app{"deblur_oracle: matches on sharp, blurred and deblurred frame pairs"};
   std::filesystem::path blurred_folder;
   int step = 4;
   int features = 1000;
@@ -149,15 +165,22 @@ int main(int argc, char** argv) {
     std::vector<double> sharp_counts;
     std::vector<double> blurred_counts;
     std::vector<double> deblurred_counts;
+    std::vector<double> predicted_counts;
+    std::vector<double> last_motion_counts;
     int deblurred_frames = 0;
     int pairs = 0;
     const auto& records = blurred.records();
-    for (std::size_t i = 0; i + 1 < records.size(); i += static_cast<std::size_t>(step)) {
+    for (std::size_t i = 2; i + 1 < records.size(); i += static_cast<std::size_t>(step)) {
       const auto pose_a = pose_at(truth, records[i].timestamp);
       const auto pose_b = pose_at(truth, records[i + 1].timestamp);
       const auto velocity_a = true_velocity(truth, records[i].timestamp);
       const auto velocity_b = true_velocity(truth, records[i + 1].timestamp);
-      if (!pose_a || !pose_b || !velocity_a || !velocity_b) {
+      const auto predicted_a = frame_motion(truth, records, i - 2, i - 1);
+      const auto predicted_b = frame_motion(truth, records, i - 1, i);
+      const auto last_a = frame_motion(truth, records, i - 1, i);
+      const auto last_b = frame_motion(truth, records, i, i + 1);
+      if (!pose_a || !pose_b || !velocity_a || !velocity_b || !predicted_a || !predicted_b ||
+          !last_a || !last_b) {
         continue;
       }
       const SE3 b_from_a = pose_b->inverse() * *pose_a;
@@ -177,14 +200,21 @@ int main(int argc, char** argv) {
                                    read_colour(sharp.records()[i + 1].colour_path)));
       blurred_counts.push_back(count(blurred_a, blurred_b));
       deblurred_counts.push_back(count(deblurred_a.image, deblurred_b.image));
+      predicted_counts.push_back(count(deblurrer.enhance(blurred_a, depth_a, predicted_a).image,
+                                       deblurrer.enhance(blurred_b, depth_b, predicted_b).image));
+      last_motion_counts.push_back(count(deblurrer.enhance(blurred_a, depth_a, last_a).image,
+                                         deblurrer.enhance(blurred_b, depth_b, last_b).image));
       ++pairs;
     }
     std::cout << fmt::format(
-        "| sequence | pairs | sharp | blurred | deblurred (true motion) | frames deblurred |\n"
-        "|---|---:|---:|---:|---:|---:|\n"
-        "| {} ({} ms) | {} | {} | {} | {} | {} of {} |\n",
+        "| sequence | pairs | sharp | blurred | deblurred (true motion) | deblurred (constant "
+        "velocity, true poses) | deblurred (last frame's motion, true poses) | frames deblurred "
+        "(true motion) |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|\n"
+        "| {} ({} ms) | {} | {} | {} | {} | {} | {} | {} of {} |\n",
         blurred_folder.filename().string(), exposure_ms, pairs, median(sharp_counts),
-        median(blurred_counts), median(deblurred_counts), deblurred_frames, 2 * pairs);
+        median(blurred_counts), median(deblurred_counts), median(predicted_counts),
+        median(last_motion_counts), deblurred_frames, 2 * pairs);
   } catch (const std::exception& error) {
     std::cerr << "deblur_oracle: " << error.what() << '\n';
     return 2;

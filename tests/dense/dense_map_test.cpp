@@ -135,7 +135,9 @@ TEST_F(DenseMapOfTheDynamicRoom, TheFreeSpaceCheckRemovesWhatOthersSawThroughAnd
   EXPECT_GT(checked.report.transient_keyframes, 0U);
   EXPECT_GT(checked.report.transient_pixels, 0U);
   // Part of the people is gone by the keyframes' evidence alone (measured: 82 % -> 64 % of
-  // their points in an occupied leaf, 98 % -> 77 % on the surface)...
+  // their points in an occupied leaf, 98 % -> 77 % on the surface; the bound was set after
+  // that measurement, as a guard: most of a person here is never seen through, since it stays
+  // in view for the whole 1.6 s clip and moves less than its width between keyframes)...
   EXPECT_LE(checked.people.occupied_share(), 0.9 * unmasked.people.occupied_share());
   EXPECT_LE(checked.people.surface_share(), 0.9 * unmasked.people.surface_share());
   // ... with the masks too, no more of them than with the masks alone (the first test: 1 %).

@@ -130,8 +130,8 @@ TEST_F(MapFile, WrongMagicVersionAndTruncationAreNamed) {
   magic[0] = 'X';
   EXPECT_THAT(decode_error(magic), HasSubstr("saved.map: not a stillslam map file"));
   std::string version = bytes_;
-  version[8] = 2;
-  EXPECT_THAT(decode_error(version), HasSubstr("format version 2; this build reads version 1"));
+  version[8] = 1;
+  EXPECT_THAT(decode_error(version), HasSubstr("format version 1; this build reads version 2"));
   EXPECT_THAT(decode_error(bytes_.substr(0, 12)), HasSubstr("truncated map file header"));
   EXPECT_THAT(decode_error(bytes_.substr(0, bytes_.size() - 10)), HasSubstr("truncated map file"));
   EXPECT_THAT(decode_error(bytes_ + "x"), HasSubstr("unexpected bytes after the last section"));

@@ -1,16 +1,16 @@
 #pragma once
-// The map file's container, format version 1: a header with a section table, then the
+// The map file's container, format version 2: a header with a section table, then the
 // sections' payloads back to back. Every number is little-endian (util/byte_io.hpp).
 //
 //   offset  size          field
 //   0       8             magic "STLMAP\0\0"
-//   8       4   u32       format version (1)
+//   8       4   u32       format version (2)
 //   12      4   u32       section count S
 //   16      20 per entry  u32 section kind, u64 payload bytes, u64 FNV-1a 64 of the payload
 //   16+20S  8   u64       FNV-1a 64 of every header byte before it
 //   ...                   the payloads, in table order; the file ends with the last one
 //
-// Version 1 has exactly the sections of SectionKind, each once, in that order; what each
+// Version 2 has exactly the sections of SectionKind, each once, in that order; what each
 // payload holds is in map_encoding.cpp. A reader rejects another magic or version, a table that
 // does not add up to the file's size, and any checksum mismatch before it decodes a payload.
 #include <array>
@@ -23,7 +23,10 @@
 namespace stillslam {
 
 inline constexpr std::array<char, 8> kMapFileMagic = {'S', 'T', 'L', 'M', 'A', 'P', '\0', '\0'};
-inline constexpr std::uint32_t kMapFileVersion = 1;
+// Version 2: line descriptors are stillslam's own LBD (features/lbd_descriptor); version 1
+// held OpenCV BinaryDescriptor bytes, which the new descriptor cannot be matched against, so a
+// version-1 file is refused rather than relocalised against with garbage line matches.
+inline constexpr std::uint32_t kMapFileVersion = 2;
 
 enum class MapSection : std::uint32_t {
   camera = 1,        // the sensor and its calibration
