@@ -18,11 +18,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/features2d.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <vector>
 
 #include "stillslam/enhance/motion_deblur.hpp"
 #include "stillslam/geometry/pose_interpolation.hpp"
+#include "stillslam/io/image_validation.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/settings/settings.hpp"
 #include "stillslam/util/error.hpp"
@@ -37,24 +37,6 @@ double median(std::vector<double> values) {
   }
   std::sort(values.begin(), values.end());
   return values[values.size() / 2];
-}
-
-cv::Mat read_colour(const std::filesystem::path& file) {
-  cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
-  if (image.empty()) {
-    throw Error(file, "cannot be decoded");
-  }
-  return image;
-}
-
-cv::Mat read_depth_m(const std::filesystem::path& file, double factor) {
-  const cv::Mat raw = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-  if (raw.empty() || raw.type() != CV_16U) {
-    throw Error(file, "is not a 16-bit depth image");
-  }
-  cv::Mat metres;
-  raw.convertTo(metres, CV_32F, 1.0 / factor);
-  return metres;
 }
 
 // The ground truth's twist per second at `time`, as motion_blur_kernel takes it:
@@ -160,6 +142,16 @@ int main(int argc, char** argv) {
     deblur.enabled = true;
     deblur.exposure_ms = exposure_ms;
     MotionDeblurrer deblurrer(camera, deblur);
+    // The images as `run` reads them (io/image_validation: size, decoding and depth checks).
+    const auto read_colour = [&](const std::filesystem::path& file) {
+      return read_colour_image(file, camera.width(), camera.height(),
+                               settings.camera.colour_order_rgb)
+          .bgr;
+    };
+    const auto read_depth = [&](const std::filesystem::path& file) {
+      return read_depth_image(file, camera.width(), camera.height(),
+                              settings.depth.depth_map_factor);
+    };
     const cv::Ptr<cv::ORB> orb = cv::ORB::create(features);
 
     std::vector<double> sharp_counts;
@@ -184,9 +176,8 @@ int main(int argc, char** argv) {
         continue;
       }
       const SE3 b_from_a = pose_b->inverse() * *pose_a;
-      const double factor = settings.depth.depth_map_factor;
-      const cv::Mat depth_a = read_depth_m(records[i].depth_path, factor);
-      const cv::Mat depth_b = read_depth_m(records[i + 1].depth_path, factor);
+      const cv::Mat depth_a = read_depth(records[i].depth_path);
+      const cv::Mat depth_b = read_depth(records[i + 1].depth_path);
       const cv::Mat blurred_a = read_colour(records[i].colour_path);
       const cv::Mat blurred_b = read_colour(records[i + 1].colour_path);
       const DeblurOutcome deblurred_a = deblurrer.enhance(blurred_a, depth_a, velocity_a);
