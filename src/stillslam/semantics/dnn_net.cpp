@@ -26,4 +26,24 @@ cv::dnn::Net read_cpu_net(const std::filesystem::path& network,
   return net;
 }
 
+cv::Size checked_input_size(const std::string& role, const std::string& model, cv::Size native,
+                            bool fixed, cv::Size requested, int multiple, const std::string& why) {
+  if (requested == cv::Size()) {
+    return native;
+  }
+  const std::string what = role + " input size " + std::to_string(requested.width) + "x" +
+                           std::to_string(requested.height) + " for model " + model;
+  if (fixed && requested != native) {
+    throw Error(what + ": this export only takes " + std::to_string(native.width) + "x" +
+                std::to_string(native.height));
+  }
+  if (requested.width <= 0 || requested.height <= 0 || requested.width % multiple != 0 ||
+      requested.height % multiple != 0) {
+    throw Error(what + (multiple > 1 ? ": width and height must be positive multiples of " +
+                                           std::to_string(multiple) + " (" + why + ")"
+                                     : std::string(": width and height must be positive")));
+  }
+  return requested;
+}
+
 }  // namespace stillslam

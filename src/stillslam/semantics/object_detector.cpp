@@ -71,23 +71,6 @@ cv::Rect2f clip_to_image(const cv::Rect2f& box, cv::Size image_size) {
                           static_cast<float>(image_size.height));
 }
 
-cv::Size choose_input_size(const ModelSpec& spec, cv::Size requested) {
-  if (requested.width == 0 && requested.height == 0) {
-    return spec.input_size;
-  }
-  const std::string what = "detector input size " + std::to_string(requested.width) + "x" +
-                           std::to_string(requested.height) + " for model " + spec.name;
-  if (spec.fixed_input_size && requested != spec.input_size) {
-    throw Error(what + ": this export only takes " + std::to_string(spec.input_size.width) + "x" +
-                std::to_string(spec.input_size.height));
-  }
-  if (requested.width <= 0 || requested.height <= 0 || requested.width % 32 != 0 ||
-      requested.height % 32 != 0) {
-    throw Error(what + ": width and height must be positive multiples of 32 (the largest stride)");
-  }
-  return requested;
-}
-
 bool is_letterbox(ResizeMode mode) {
   return mode == ResizeMode::letterbox_top_left || mode == ResizeMode::letterbox_centered;
 }
@@ -96,7 +79,9 @@ class DnnDetector final : public ObjectDetector {
  public:
   DnnDetector(ModelSpec spec, const DetectorSettings& settings)
       : spec_(std::move(spec)),
-        input_size_(choose_input_size(spec_, settings.input_size)),
+        input_size_(checked_input_size("detector", spec_.name, spec_.input_size,
+                                       spec_.fixed_input_size, settings.input_size, 32,
+                                       "the largest stride")),
         trim_padding_(settings.trim_padding && settings.input_size == cv::Size() &&
                       !spec_.fixed_input_size && is_letterbox(spec_.input_format.resize)) {
     const std::filesystem::path folder =

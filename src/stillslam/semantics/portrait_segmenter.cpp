@@ -20,21 +20,10 @@ cv::Rect crop_around(const cv::Rect& box, double margin, cv::Size image_size) {
   return grown & cv::Rect({0, 0}, image_size);
 }
 
-// The spec with the input size the settings ask for; the same checks as the detectors' sizes.
+// The spec with the input size the settings ask for (checked as the detectors' sizes are).
 SegmenterSpec with_input_size(SegmenterSpec spec, cv::Size requested) {
-  if (requested == cv::Size() || requested == spec.input_size) {
-    return spec;
-  }
-  const std::string what = "person segmenter input size " + std::to_string(requested.width) + "x" +
-                           std::to_string(requested.height) + " for model " + spec.name;
-  if (spec.fixed_input_size) {
-    throw Error(what + ": this export only takes " + std::to_string(spec.input_size.width) + "x" +
-                std::to_string(spec.input_size.height));
-  }
-  if (requested.width <= 0 || requested.height <= 0) {
-    throw Error(what + ": width and height must be positive");
-  }
-  spec.input_size = requested;
+  spec.input_size = checked_input_size("person segmenter", spec.name, spec.input_size,
+                                       spec.fixed_input_size, requested);
   return spec;
 }
 
