@@ -145,7 +145,7 @@ LineExtractor::LineExtractor(LineExtractorSettings settings, std::optional<Pinho
   require(settings_.min_length > 0.0, "min_length must be positive");
   require(settings_.max_lines > 0, "max_lines must be positive");
   require(settings_.lsd_octaves >= 1 && settings_.lsd_octaves <= 2,
-          "lsd_octaves must be 1 or 2 (OpenCV's LBD mislabels keylines on a third octave)");
+          "lsd_octaves must be 1 or 2 (a third octave is not measured)");
   require(settings_.lsd_scale >= 2, "lsd_scale must be at least 2");
   require(settings_.mask_margin >= 0, "mask_margin must not be negative");
 }

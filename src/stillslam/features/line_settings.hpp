@@ -30,10 +30,10 @@ enum class LineDetectorKind {
 
 struct LineExtractorSettings {
   LineDetectorKind detector = LineDetectorKind::lsd;  // the paper's detector
-  // LSD pyramid: octaves and the reduction between them. OpenCV's LBD (BinaryDescriptor::compute)
-  // describes keylines of octaves 0 and 1 correctly; with keylines on a third octave its
-  // bookkeeping of empty slots breaks, so the extractor refuses more than 2. Two octaves of
-  // ratio 2 catch the long, blurred edges that level 0 breaks into pieces.
+  // LSD pyramid: octaves and the reduction between them. Two octaves of ratio 2 catch the long,
+  // blurred edges that level 0 breaks into pieces. The extractor refuses more than 2: the limit
+  // came from OpenCV's BinaryDescriptor, which mislabelled keylines of a third octave; our LBD
+  // (features/lbd_descriptor) has no such limit, but a third octave is not measured.
   int lsd_octaves = 2;
   int lsd_scale = 2;
   // Segments shorter than this (level-0 pixels) are dropped: short ones are mostly texture, and
