@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# The whole test suite: unit tests under ASan + UBSan, the tests that exercise threads (real-time
-# mapping, the detection thread, background global BA, the prefetcher, termination signals) under
-# ThreadSanitizer with 0 reports allowed outside tests/tsan_suppressions.txt, a 90-second pass of
-# the parsers' fuzzers, the integration tests on the release build (whole-system runs are too slow
-# under the sanitizers), then the release build's whole suite again as a fresh clone sees it, with
-# ../shared and downloaded models hidden (tests that need them must skip with a message, and
-# nothing else may depend on them).
+# The whole test suite: unit tests under ASan + UBSan, a 90-second pass of the parsers' fuzzers,
+# the integration tests on the release build (whole-system runs are too slow under the
+# sanitizers), and the tests that exercise threads (real-time mapping, the detection thread,
+# background global BA, the prefetcher, termination signals) under ThreadSanitizer with 0 reports
+# allowed outside tests/tsan_suppressions.txt.
+#
+# Every test runs once, and as a fresh clone sees it first: the unit and the integration tests
+# run with ../shared and the downloaded models hidden (scripts/test_without_shared.sh: a test that
+# needs them must skip with a message, and nothing else may depend on them); then exactly the
+# tests that skipped for lack of ../shared run again with it (scripts/rerun_shared_skips.sh).
 #
 # The ThreadSanitizer step comes last and needs a build of its own (~15-25 min from a cold
 # compiler cache on 2 cores). A CI run must end within 90 minutes, so when the steps before it
@@ -15,17 +18,27 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_dependencies.sh"
 
+# BUILD_DIR CTEST_ARGS...: the tests without ../shared, then the ones that skipped, with it.
+fresh_then_shared() {
+  local build="$1"
+  shift
+  local skips="$build/shared_skips.txt"
+  rm -f "$skips"
+  STILLSLAM_SHARED_SKIPS_FILE="$skips" "$root/scripts/test_without_shared.sh" --build "$build" "$@"
+  "$root/scripts/rerun_shared_skips.sh" "$skips"
+}
+
 "$root/scripts/build.sh" sanitize
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir "$root/build-sanitize" -L unit --output-on-failure -j 2
+(
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
+  fresh_then_shared "$root/build-sanitize" -L unit
+)
 
 # A short pass of every parser's fuzzer (scripts/fuzz.sh SECONDS runs a longer one).
 "$root/scripts/fuzz.sh" 90
 
 "$root/scripts/build.sh" release
-ctest --test-dir "$root/build" -L integration --output-on-failure -j 2
-
-"$root/scripts/test_without_shared.sh"
+fresh_then_shared "$root/build" -L integration
 
 # ThreadSanitizer: only the library and the `threads`-labelled tests are built (build-tsan/); the
 # first report fails the test that made it.

@@ -13,8 +13,11 @@ target_compile_definitions(stillslam_test_support INTERFACE
 # runs). THREADS names (a gtest filter) the tests in it that exercise our threads: the
 # ThreadSanitizer build (STILLSLAM_SANITIZE_THREAD) builds only the executables that have some
 # (the others are EXCLUDE_FROM_ALL there) and runs only those tests, labelled "threads".
+# WHOLE_SUITES (last) names suites that are one ctest entry each instead of one per test: ctest
+# runs every entry in a process of its own, and these suites render synthetic frames in
+# SetUpTestSuite, which then happens once for the suite rather than once per test.
 function(stillslam_add_test name label)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "THREADS" "")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "THREADS" "WHOLE_SUITES")
   set(exclude "")
   if(STILLSLAM_SANITIZE_THREAD AND NOT arg_THREADS)
     set(exclude EXCLUDE_FROM_ALL)
@@ -28,7 +31,18 @@ function(stillslam_add_test name label)
   target_link_libraries(${name} PRIVATE stillslam stillslam_test_support stillslam_warnings
                                         GTest::gtest GTest::gmock ${test_main})
   if(NOT STILLSLAM_SANITIZE_THREAD)
-    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+    set(whole_suites "")
+    foreach(suite IN LISTS arg_WHOLE_SUITES)
+      add_test(NAME ${suite} COMMAND ${name} --gtest_filter=${suite}.*)
+      set_tests_properties(${suite} PROPERTIES LABELS ${label})
+      list(APPEND whole_suites "${suite}.*")
+    endforeach()
+    set(discovered "")
+    if(whole_suites)
+      list(JOIN whole_suites ":" joined)
+      set(discovered TEST_FILTER "-${joined}")
+    endif()
+    gtest_discover_tests(${name} ${discovered} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
   elseif(arg_THREADS)
     gtest_discover_tests(${name} TEST_FILTER ${arg_THREADS}
                          PROPERTIES LABELS threads DISCOVERY_TIMEOUT 120)

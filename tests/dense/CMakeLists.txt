@@ -1,2 +1,2 @@
 stillslam_add_test(dense_tests unit dense_map_test.cpp dense_frame_test.cpp
-                   free_space_check_test.cpp)
+                   free_space_check_test.cpp WHOLE_SUITES DenseMapOfTheDynamicRoom)

@@ -160,12 +160,8 @@ CopyTally compare_copy(const RealSegments& real, const cv::Mat& copy, Move move)
 class LbdOnARealFrame : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto frame = test::shared_path(test::kKitchenFrame0);
-    if (!frame) {
-      GTEST_SKIP() << "skipped: " << (test::shared_dir() / test::kKitchenFrame0).string()
-                   << " is absent (../shared is read-only data that CI provides)";
-    }
-    real_ = kitchen_segments(*frame);
+    STILLSLAM_REQUIRE_SHARED(frame, test::kKitchenFrame0);
+    real_ = kitchen_segments(frame);
     ASSERT_GE(real_.segments.size(), 30U);
   }
   RealSegments real_;

@@ -32,30 +32,20 @@ std::size_t count_pose_lines(const fs::path& file) {
   return lines;
 }
 
-// One synthetic sequence shared by the tests of this file (rendering it is the slow part).
+// Synthetic sequences shared by the tests of this file (rendering them is the slow part), each
+// rendered when a test first needs it.
 class CliEndToEnd : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = std::make_unique<TempDir>();
-    const auto result =
-        run_command(cli() + " synth --scenario static --frames 150 --seed 7 --out " +
-                    quoted((*dir_ / "room").string()));
-    ASSERT_EQ(result.exit_code, 0) << result.output;
-    // The broken-input tests copy and damage a short sequence.
-    const auto small =
-        run_command(cli() + " synth --quiet --scenario static --frames 20 --seed 7 --out " +
-                    quoted((*dir_ / "small").string()));
-    ASSERT_EQ(small.exit_code, 0) << small.output;
-  }
+  static void SetUpTestSuite() { dir_ = std::make_unique<TempDir>(); }
   static void TearDownTestSuite() { dir_.reset(); }
 
-  static fs::path sequence() { return *dir_ / "room"; }
+  static fs::path sequence() { return static_room(*dir_ / "room", 150, 7); }
   static fs::path scratch(const std::string& name) { return *dir_ / name; }
 
   // A copy of the short synthetic sequence that a test may break.
   static fs::path copy_of_sequence(const std::string& name) {
     const auto copy = scratch(name);
-    fs::copy(*dir_ / "small", copy, fs::copy_options::recursive);
+    fs::copy(static_room(*dir_ / "small", 20, 7), copy, fs::copy_options::recursive);
     return copy;
   }
 

@@ -23,18 +23,12 @@ namespace fs = std::filesystem;
 
 class SlamSequences : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = std::make_unique<TempDir>();
-    for (const auto& [name, scenario, frames] : {std::tuple{"static", "static", 300}}) {
-      const auto result = run_command(cli() + " synth --quiet --scenario " + scenario +
-                                      " --frames " + std::to_string(frames) + " --seed 3 --out " +
-                                      quoted((*dir_ / name).string()));
-      ASSERT_EQ(result.exit_code, 0) << result.output;
-    }
-  }
+  static void SetUpTestSuite() { dir_ = std::make_unique<TempDir>(); }
   static void TearDownTestSuite() { dir_.reset(); }
 
   static fs::path path(const std::string& name) { return *dir_ / name; }
+  // The static room, 300 frames, rendered when a test first needs it.
+  static fs::path room() { return static_room(path("static"), 300, 3); }
 
   static nlohmann::json run(const fs::path& dataset, const std::string& name,
                             const std::string& extra = "") {
@@ -57,7 +51,7 @@ class SlamSequences : public ::testing::Test {
 constexpr const char* kNoDetector = "--set Dynamics.strategy=none";
 
 TEST_F(SlamSequences, StaticRoomIsTrackedToMillimetres) {
-  const auto result = run(path("static"), "static-run", kNoDetector);
+  const auto result = run(room(), "static-run", kNoDetector);
   EXPECT_EQ(result["stats"]["summary"]["tracked"], 300);
   EXPECT_EQ(result["stats"]["summary"]["lost"], 0);
   EXPECT_GT(result["stats"]["summary"]["tracker"]["keyframes"].get<double>(), 5);
@@ -67,7 +61,7 @@ TEST_F(SlamSequences, StaticRoomIsTrackedToMillimetres) {
 // Lines on (FLD, in tracking and in every bundle adjustment): the static room is still tracked on
 // every frame to the points-only test's bound, and the map holds line landmarks.
 TEST_F(SlamSequences, StaticRoomWithLinesIsTrackedToMillimetres) {
-  const auto result = run(path("static"), "static-lines-run",
+  const auto result = run(room(), "static-lines-run",
                           std::string(kNoDetector) +
                               " --max-frames 150 --set Lines.enabled=1 --set Lines.detector=fld");
   EXPECT_EQ(result["stats"]["summary"]["tracked"], 150);
@@ -82,23 +76,23 @@ void expect_identical_runs(const fs::path& a, const fs::path& b) {
 }
 
 TEST_F(SlamSequences, DeterministicModeReproducesBitForBit) {
-  run(path("static"), "det-a", std::string(kNoDetector) + " --max-frames 120");
-  run(path("static"), "det-b", std::string(kNoDetector) + " --max-frames 120");
+  run(room(), "det-a", std::string(kNoDetector) + " --max-frames 120");
+  run(room(), "det-b", std::string(kNoDetector) + " --max-frames 120");
   expect_identical_runs(path("det-a"), path("det-b"));
 }
 
 // The same with the default strategy: the detector and the dynamics stage on every frame.
 TEST_F(SlamSequences, DeterministicModeWithTheDetectorReproducesBitForBit) {
   STILLSLAM_REQUIRE_SHARED(models, "models/yolox_nano");
-  run(path("static"), "det-detector-a", "--max-frames 60");
-  run(path("static"), "det-detector-b", "--max-frames 60");
+  run(room(), "det-detector-a", "--max-frames 60");
+  run(room(), "det-detector-b", "--max-frames 60");
   expect_identical_runs(path("det-detector-a"), path("det-detector-b"));
 }
 
 TEST_F(SlamSequences, RelocalisesAfterThirtyBlackFrames) {
   // Frames 150-179 go black (the lens covered); depth stays, colour has no features.
   const auto dataset = path("blackout");
-  fs::copy(path("static"), dataset, fs::copy_options::recursive);
+  fs::copy(room(), dataset, fs::copy_options::recursive);
   std::vector<fs::path> colour;
   for (const auto& entry : fs::directory_iterator(dataset / "rgb")) {
     colour.push_back(entry.path());

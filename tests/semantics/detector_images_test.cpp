@@ -119,10 +119,8 @@ void expect_people_found(ObjectDetector& detector, const ImageFixture& fixture) 
 class DefaultDetector : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!test::shared_path("models/yolox_nano")) {
-      GTEST_SKIP() << "skipped: " << (test::shared_dir() / "models").string() << " is absent";
-    }
-    detector_ = make_detector(DetectorSettings{.models_dir = test::shared_dir() / "models"});
+    STILLSLAM_REQUIRE_SHARED(model, "models/yolox_nano");
+    detector_ = make_detector(DetectorSettings{.models_dir = model.parent_path()});
   }
   std::unique_ptr<ObjectDetector> detector_;
 };

@@ -38,6 +38,18 @@ inline CommandResult synth_static_room(const std::filesystem::path& out, int fra
                      " --seed " + std::to_string(seed) + " --out " + quoted(out.string()));
 }
 
+// A static synthetic room rendered into `out` on the first call and reused after: a test suite
+// whose tests mostly need it, but not all (those on ../shared's real data do not), renders it
+// only when a test that does runs. A failed render fails the calling test.
+inline const std::filesystem::path& static_room(const std::filesystem::path& out, int frames,
+                                                int seed) {
+  if (!std::filesystem::exists(out / "rgb.txt")) {
+    const auto result = synth_static_room(out, frames, seed);
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+  }
+  return out;
+}
+
 // `stillslam run` in deterministic mode without the detector (Dynamics.strategy=none), for
 // sequences where nothing moves; `extra` adds options.
 inline CommandResult run_without_detector(const std::filesystem::path& dataset,

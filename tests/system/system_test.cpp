@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <deque>
 #include <fstream>
 #include <limits>
 #include <memory>
 #include <numbers>
-#include <vector>
 
 #include "stillslam/io/trajectory_io.hpp"
 #include "stillslam/synth/dataset_writer.hpp"
@@ -37,14 +37,22 @@ class SystemApi : public ::testing::Test {
     settings.seed = 3;
     sequence_ = std::make_unique<synth::SyntheticSequence>(settings);
     std::ofstream(settings_file()) << synth::orbslam_settings_yaml(settings);
-    for (std::size_t i = 0; i < kFrames; ++i) {
-      frames_.push_back(sequence_->render(i));
-    }
   }
   static void TearDownTestSuite() {
     frames_.clear();
     sequence_.reset();
     dir_.reset();
+  }
+
+  // Frame i, rendered on first use: a test run on its own (the ThreadSanitizer build runs one
+  // test of this suite) renders only the frames it needs, and rendering is most of this suite's
+  // time under the sanitizers. A deque, so the references tests hold stay valid while later
+  // frames are added.
+  static const synth::SynthFrame& frame(std::size_t i) {
+    while (frames_.size() <= i) {
+      frames_.push_back(sequence_->render(frames_.size()));
+    }
+    return frames_[i];
   }
 
   static std::filesystem::path settings_file() { return *dir_ / "orbslam_settings.yaml"; }
@@ -63,14 +71,14 @@ class SystemApi : public ::testing::Test {
 
   static inline std::unique_ptr<TempDir> dir_;
   static inline std::unique_ptr<synth::SyntheticSequence> sequence_;
-  static inline std::vector<synth::SynthFrame> frames_;
+  static inline std::deque<synth::SynthFrame> frames_;
 };
 
 TEST_F(SystemApi, TracksSyntheticFramesToTheGroundTruth) {
   System slam(settings_file(), options());
   for (std::size_t i = 0; i < kFrames; ++i) {
     const TrackedFrame tracked =
-        slam.track_rgbd(frames_[i].colour, frames_[i].depth, sequence_->timestamp(i));
+        slam.track_rgbd(frame(i).colour, frame(i).depth, sequence_->timestamp(i));
     ASSERT_EQ(tracked.state, TrackingState::ok) << "frame " << i;
     ASSERT_TRUE(tracked.camera_to_world.has_value()) << "frame " << i;
     // A tracked frame passed the local-map test: at least its 30 inliers.
@@ -113,7 +121,7 @@ TEST_F(SystemApi, RealTimeModeMapsOnItsThreadAndFinishesAtShutdown) {
   real_time.deterministic = false;
   System slam(settings_file(), real_time);
   for (std::size_t i = 0; i < kFrames; ++i) {
-    slam.track_rgbd(frames_[i].colour, frames_[i].depth, sequence_->timestamp(i));
+    slam.track_rgbd(frame(i).colour, frame(i).depth, sequence_->timestamp(i));
     // As a live caller's progress display would: the counters are read while the mapping
     // thread changes the map (ThreadSanitizer runs this test). Tracking made the first
     // keyframe itself, so it is there whatever the mapping thread has done so far.
@@ -138,8 +146,8 @@ TEST_F(SystemApi, ShutdownAdjustsTheWholeMapOnceUnlessTurnedOff) {
   without.overrides.push_back("Mapping.finalBundleAdjustment=0");
   System unadjusted(settings_file(), without);
   for (std::size_t i = 0; i < kFrames; ++i) {
-    adjusted.track_rgbd(frames_[i].colour, frames_[i].depth, sequence_->timestamp(i));
-    unadjusted.track_rgbd(frames_[i].colour, frames_[i].depth, sequence_->timestamp(i));
+    adjusted.track_rgbd(frame(i).colour, frame(i).depth, sequence_->timestamp(i));
+    unadjusted.track_rgbd(frame(i).colour, frame(i).depth, sequence_->timestamp(i));
   }
   EXPECT_FALSE(adjusted.counters().contains("final_ba_ms")) << "not before the run ends";
   adjusted.shutdown();
@@ -171,8 +179,8 @@ TEST_F(SystemApi, MetricDepthTracksLikeRawDepth) {
   System raw(settings_file(), options());
   System metric(settings_file(), options());
   for (std::size_t i = 0; i < kCompared; ++i) {
-    raw.track_rgbd(frames_[i].colour, frames_[i].depth, sequence_->timestamp(i));
-    metric.track_rgbd(frames_[i].colour, metres(frames_[i].depth), sequence_->timestamp(i));
+    raw.track_rgbd(frame(i).colour, frame(i).depth, sequence_->timestamp(i));
+    metric.track_rgbd(frame(i).colour, metres(frame(i).depth), sequence_->timestamp(i));
   }
   const Trajectory a = raw.trajectory();
   const Trajectory b = metric.trajectory();
@@ -195,8 +203,8 @@ void expect_error(Call&& call, const std::string& part) {
 
 TEST_F(SystemApi, BadFramesAreErrorsThatLeaveTheSystemUsable) {
   System slam(settings_file(), options());
-  const cv::Mat& colour = frames_[0].colour;
-  const cv::Mat& depth = frames_[0].depth;
+  const cv::Mat& colour = frame(0).colour;
+  const cv::Mat& depth = frame(0).depth;
   const double t0 = sequence_->timestamp(0);
 
   expect_error([&] { slam.track_rgbd(cv::Mat(240, 320, CV_8UC3), depth, t0); },
@@ -215,30 +223,29 @@ TEST_F(SystemApi, BadFramesAreErrorsThatLeaveTheSystemUsable) {
 
   // None of that reached the tracker: the first good frame initialises the map.
   EXPECT_EQ(slam.track_rgbd(colour, depth, t0).state, TrackingState::ok);
-  expect_error([&] { slam.track_rgbd(frames_[1].colour, frames_[1].depth, t0); },
+  expect_error([&] { slam.track_rgbd(frame(1).colour, frame(1).depth, t0); },
                "does not follow the previous frame's");
-  expect_error([&] { slam.track_rgbd(frames_[1].colour, frames_[1].depth, t0 - 1.0); },
+  expect_error([&] { slam.track_rgbd(frame(1).colour, frame(1).depth, t0 - 1.0); },
                "timestamps must increase");
-  EXPECT_EQ(slam.track_rgbd(frames_[1].colour, frames_[1].depth, sequence_->timestamp(1)).state,
+  EXPECT_EQ(slam.track_rgbd(frame(1).colour, frame(1).depth, sequence_->timestamp(1)).state,
             TrackingState::ok);
   EXPECT_EQ(slam.trajectory().size(), 2U);
 
   slam.shutdown();
   slam.shutdown();  // idempotent
-  expect_error(
-      [&] { slam.track_rgbd(frames_[2].colour, frames_[2].depth, sequence_->timestamp(2)); },
-      "shut down");
+  expect_error([&] { slam.track_rgbd(frame(2).colour, frame(2).depth, sequence_->timestamp(2)); },
+               "shut down");
   EXPECT_EQ(slam.trajectory().size(), 2U);
 }
 
 TEST_F(SystemApi, MetricDepthWithoutReadingsIsNoReading) {
   // NaN, infinite and negative metres are "no reading", not depth.
   System slam(settings_file(), options());
-  cv::Mat depth = metres(frames_[0].depth);
+  cv::Mat depth = metres(frame(0).depth);
   depth.rowRange(0, 240).setTo(std::numeric_limits<float>::quiet_NaN());
   depth.rowRange(240, 300).setTo(std::numeric_limits<float>::infinity());
   depth.rowRange(300, 480).setTo(-1.0F);
-  const TrackedFrame tracked = slam.track_rgbd(frames_[0].colour, depth, sequence_->timestamp(0));
+  const TrackedFrame tracked = slam.track_rgbd(frame(0).colour, depth, sequence_->timestamp(0));
   EXPECT_EQ(tracked.state, TrackingState::not_initialised) << "no depth, no map";
 }
 
