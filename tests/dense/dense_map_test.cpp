@@ -75,6 +75,7 @@ class DenseMapOfTheDynamicRoom : public ::testing::Test {
     }
     DenseSettings settings;
     settings.free_space.enabled = free_space;
+    settings.write_masks = true;
     DenseRun run;
     run.report = build_dense_map(frames, records, rig, settings, out);
     const SurfaceCloud cloud = read_ply(out / "dense_map.ply");
@@ -82,7 +83,7 @@ class DenseMapOfTheDynamicRoom : public ::testing::Test {
     const OccupancyMap occupancy = OccupancyMap::read(out / "dense_map.bt");
     const SurfaceIndex surface(cloud, settings.voxel_size);
     run.people = people_in_map(KeyframeImages(frames, rig), keyframes, *masks, occupancy, surface,
-                               rig.camera, settings);
+                               rig.camera, settings, out);
     return run;
   }
 
@@ -116,6 +117,15 @@ TEST_F(DenseMapOfTheDynamicRoom, PeopleStayOutWithTheirMasksAndGoInWithout) {
   EXPECT_GE(unmasked.people.occupied_share(), 0.2);
   EXPECT_GE(unmasked.people.surface_share(), 0.2);
   EXPECT_EQ(masked.report.transient_keyframes, 0U);  // the check was off
+  // Where the points that stayed came from, by each keyframe's fusion mask: every point found
+  // has one origin; without masks every person is a detector miss, fused whole.
+  for (const DenseRun* run : {&masked, &unmasked}) {
+    EXPECT_EQ(run->people.keyframes_with_fusion_masks, run->people.keyframes);
+    EXPECT_EQ(run->people.occupied_origins.total(), run->people.in_occupied_leaf);
+    EXPECT_EQ(run->people.surface_origins.total(), run->people.on_surface);
+  }
+  EXPECT_EQ(unmasked.people.occupied_origins.missed, unmasked.people.in_occupied_leaf);
+  EXPECT_EQ(masked.people.occupied_origins.missed, 0U);  // the masks are the ground truth's
 }
 
 TEST_F(DenseMapOfTheDynamicRoom, TheFreeSpaceCheckRemovesWhatOthersSawThroughAndKeepsTheRoom) {
@@ -135,9 +145,11 @@ TEST_F(DenseMapOfTheDynamicRoom, TheFreeSpaceCheckRemovesWhatOthersSawThroughAnd
   EXPECT_GT(checked.report.transient_keyframes, 0U);
   EXPECT_GT(checked.report.transient_pixels, 0U);
   // Part of the people is gone by the keyframes' evidence alone (measured: 82 % -> 64 % of
-  // their points in an occupied leaf, 98 % -> 77 % on the surface; the bound was set after
-  // that measurement, as a guard: most of a person here is never seen through, since it stays
-  // in view for the whole 1.6 s clip and moves less than its width between keyframes)...
+  // their points in an occupied leaf, 98 % -> 77 % on the surface with the check alone; with
+  // the check's readings spread over the person too, Dense.spreadMask, 82 % -> 7.2 % and
+  // 98 % -> 15 %. The bound was set after the first measurement, as a guard: most of a person
+  // here is never seen through, since it stays in view for the whole 1.6 s clip and moves less
+  // than its width between keyframes)...
   EXPECT_LE(checked.people.occupied_share(), 0.9 * unmasked.people.occupied_share());
   EXPECT_LE(checked.people.surface_share(), 0.9 * unmasked.people.surface_share());
   // ... with the masks too, no more of them than with the masks alone (the first test: 1 %).

@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include "stillslam/dense/free_space_check.hpp"
+#include "stillslam/dense/fusion_masks.hpp"
 #include "stillslam/dense/keyframe_images.hpp"
+#include "stillslam/dense/mask_spread.hpp"
 #include "stillslam/dense/occupancy_map.hpp"
 #include "stillslam/dense/point_cloud_ply.hpp"
 #include "stillslam/dense/surface_colouring.hpp"
@@ -44,21 +46,22 @@ std::vector<std::optional<std::size_t>> add_witnesses(const KeyframeImages& imag
 }
 
 // What of the keyframe stays out of the map: its dynamic mask and, when the check runs, the
-// readings (left after that mask) other keyframes see through.
+// readings (left after that mask) other keyframes see through, both spread over the rest of the
+// person they cover (Dense.spread*): where the detector missed a person, the check finds most
+// of them (47-94 % on the dynaug composites) but not all, and the rest continues them in depth.
 RunLengthMask removed_pixels(const RgbdFrame& frame, const KeyframeRecord& keyframe,
                              const FreeSpaceCheck* check, std::optional<std::size_t> view,
                              const DenseSettings& settings, DenseMapReport& report) {
   cv::Mat removed = keyframe.dynamic_mask.decode(frame.depth.size());
-  if (check == nullptr || !view) {
-    return RunLengthMask::encode(removed);
+  if (check != nullptr && view) {
+    const cv::Mat transient =
+        check->transient_mask(*view, static_depth(frame.depth, removed, settings));
+    const int transient_pixels = cv::countNonZero(transient);
+    report.transient_pixels += static_cast<std::size_t>(transient_pixels);
+    report.transient_keyframes += transient_pixels > 0 ? 1 : 0;
+    cv::bitwise_or(removed, transient, removed);
   }
-  const cv::Mat transient =
-      check->transient_mask(*view, static_depth(frame.depth, removed, settings));
-  const int transient_pixels = cv::countNonZero(transient);
-  report.transient_pixels += static_cast<std::size_t>(transient_pixels);
-  report.transient_keyframes += transient_pixels > 0 ? 1 : 0;
-  cv::bitwise_or(removed, transient, removed);
-  return RunLengthMask::encode(removed);
+  return RunLengthMask::encode(spread_mask(removed, frame.depth, settings.mask_spread));
 }
 
 double median(const std::vector<double>& values) {
@@ -106,6 +109,12 @@ DenseMapReport build_dense_map(const FrameSequence& frames,
                                 settings, report);
     const DenseFrame frame = dense_frame(*images_of_keyframe, keyframe, removed[i], settings);
     check_ms.push_back(step.elapsed_ms());
+    if (settings.write_masks) {
+      std::filesystem::create_directories(out / "dense_masks");
+      write_png_atomically(fusion_mask_file(out, keyframe.timestamp),
+                           fusion_mask(keyframe.dynamic_mask.decode(frame.depth.size()),
+                                       images_of_keyframe->depth, frame.depth, settings.max_depth));
+    }
     step.restart();
     surface.integrate(frame);
     tsdf_ms.push_back(step.elapsed_ms());

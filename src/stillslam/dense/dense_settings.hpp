@@ -34,6 +34,29 @@ struct FreeSpaceSettings {
   int pixel_step = 2;
 };
 
+// The dynamic masks grown across the person they cover (dense/mask_spread.hpp): a mask drawn
+// from a box or a depth layer often stops short of an arm, a leg or the outline.
+struct MaskSpreadSettings {
+  // Dense.spreadMask: 1 = grow each keyframe's dynamic mask over the depth-continuous pixels next
+  // to it before its depth is removed; 0 = the mask as tracking drew it (grown by
+  // Dense.maskDilation only).
+  bool enabled = true;
+  // Dense.spreadRadius (px): at most this many steps from the mask. A bound, so that growth that
+  // crosses into a still surface touching the person (the floor under the feet) stops within
+  // about 10 cm at 2 m (f ~ 525-585 px).
+  int radius_px = 30;
+  // Dense.spreadStep: neighbouring pixels are one surface when their depths differ by at most
+  // this share of the depth (semantics' same_surface, the depth masks' own test). Kinect-class
+  // noise is about 1 % at 3 m, a body seen at 70 degrees steps ~1.5 % a pixel; a person's
+  // outline against what is behind steps by tens of centimetres.
+  double step_relative = 0.03;
+  // Dense.spreadBand (m): growth starts only from the mask's pixels at most this far from the
+  // reference depth of their mask region (its near part, dense/mask_spread.hpp), and reaches only
+  // pixels that near: a mask drawn wider than the person (a box, the margin) also covers the
+  // wall behind, which must not seed it. 0.4 m is about a person's depth extent with the arms.
+  double band = 0.4;
+};
+
 struct DenseSettings {
   // Dense.enabled (`run --dense-map`): fuse the keyframes into a TSDF and an OctoMap after the
   // final bundle adjustment and write dense_map.ply and dense_map.bt.
@@ -63,6 +86,12 @@ struct DenseSettings {
   int mask_dilation_px = 4;
   // Dense.freeSpace*: the keyframes' own evidence of what moved.
   FreeSpaceSettings free_space;
+  // Dense.spread*: the dynamic masks grown over the rest of the person.
+  MaskSpreadSettings mask_spread;
+  // Dense.writeMasks: 1 = also write each keyframe's fusion mask (dense_masks/<timestamp>.png:
+  // its tracking mask and what of its depth was left out, dense/fusion_masks.hpp), for
+  // dense_people_bench's account of where the people's points that stayed came from.
+  bool write_masks = false;
 };
 
 }  // namespace stillslam

@@ -71,6 +71,29 @@ std::vector<SettingKey> dense_setting_keys() {
   keys.push_back(int_key(
       "Dense.freeSpacePixelStep", "the free-space check runs on every n-th pixel each way, >= 1",
       kAtLeastOne, [](auto& s) -> auto& { return s.dense.free_space.pixel_step; }));
+  keys.push_back(flag_key(
+      "Dense.spreadMask",
+      "1 = grow each keyframe's dynamic mask over the depth-continuous pixels next to it "
+      "before its depth is removed (default); 0 = the mask as tracking drew it",
+      [](auto& s) -> auto& { return s.dense.mask_spread.enabled; }));
+  keys.push_back(int_key(
+      "Dense.spreadRadius", "at most this many pixels of growth from the dynamic mask, >= 0",
+      kNonNegative, [](auto& s) -> auto& { return s.dense.mask_spread.radius_px; }));
+  keys.push_back(real_key(
+      "Dense.spreadStep", {},
+      "share of the depth two neighbouring readings may differ by to be one surface for the "
+      "mask's spread, > 0",
+      kPositive, [](auto& s) -> auto& { return s.dense.mask_spread.step_relative; }));
+  keys.push_back(real_key(
+      "Dense.spreadBand", {},
+      "metres from a mask region's reference depth (its near part) within which its spread "
+      "starts and reaches, > 0",
+      kPositive, [](auto& s) -> auto& { return s.dense.mask_spread.band; }));
+  keys.push_back(flag_key(
+      "Dense.writeMasks",
+      "1 = also write each keyframe's fusion mask (dense_masks/: its tracking mask and the "
+      "depth left out of the map), for dense_people_bench; 0 = not (default)",
+      [](auto& s) -> auto& { return s.dense.write_masks; }));
   return keys;
 }
 
