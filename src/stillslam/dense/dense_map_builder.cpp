@@ -47,8 +47,9 @@ std::vector<std::optional<std::size_t>> add_witnesses(const KeyframeImages& imag
 
 // What of the keyframe stays out of the map: its dynamic mask and, when the check runs, the
 // readings (left after that mask) other keyframes see through, both spread over the rest of the
-// person they cover (Dense.spread*): where the detector missed a person, the check finds most
-// of them (47-94 % on the dynaug composites) but not all, and the rest continues them in depth.
+// person they cover (Dense.spread*): where the detector missed a person, the check finds part
+// of them (11-94 %, mostly 60-90 %, on the dynaug composites) but not all, and the rest
+// continues them in depth.
 RunLengthMask removed_pixels(const RgbdFrame& frame, const KeyframeRecord& keyframe,
                              const FreeSpaceCheck* check, std::optional<std::size_t> view,
                              const DenseSettings& settings, DenseMapReport& report) {
