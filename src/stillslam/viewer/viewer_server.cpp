@@ -1,8 +1,11 @@
 #include "stillslam/viewer/viewer_server.hpp"
 
+#include <pthread.h>
+
 #include <atomic>
 #include <charconv>
 #include <chrono>
+#include <functional>
 #include <thread>
 
 #include <fmt/format.h>
@@ -19,6 +22,28 @@ constexpr std::size_t kMaxRequestBody = 0;  // read-only: no request carries a b
 // Threads beyond the event streams, so a page's plain requests never wait for a stream to end.
 constexpr int kRequestThreads = 6;
 constexpr auto kStreamPoll = std::chrono::milliseconds(500);
+
+// Names the calling thread (at most 15 characters) so per-thread CPU time (top -H,
+// /proc/PID/task/*/comm, bench/viewer_cost.py) tells the viewer's threads from tracking's.
+void name_this_thread(const char* name) {
+  pthread_setname_np(pthread_self(), name);
+}
+
+// httplib's thread pool with its threads named "viewer-http".
+class NamedThreadPool final : public httplib::TaskQueue {
+ public:
+  explicit NamedThreadPool(std::size_t threads) : pool_(threads) {}
+  void enqueue(std::function<void()> task) override {
+    pool_.enqueue([task = std::move(task)] {
+      name_this_thread("viewer-http");
+      task();
+    });
+  }
+  void shutdown() override { pool_.shutdown(); }
+
+ private:
+  httplib::ThreadPool pool_;
+};
 
 // "index" of the query: a frame number, or nullopt when absent; false when not a number.
 bool frame_index(const httplib::Request& request, std::optional<std::size_t>& index) {
@@ -56,7 +81,7 @@ class ViewerServer::Impl {
         three_js_(read_three_js()) {
     const int threads = settings.max_clients + kRequestThreads;
     server_.new_task_queue = [threads] {
-      return new httplib::ThreadPool(static_cast<std::size_t>(threads));
+      return new NamedThreadPool(static_cast<std::size_t>(threads));
     };
     server_.set_payload_max_length(kMaxRequestBody);
     server_.set_read_timeout(5, 0);
@@ -108,6 +133,7 @@ class ViewerServer::Impl {
     }
     port_ = port;
     thread_ = std::thread([this] {
+      name_this_thread("viewer-accept");
       server_.listen_after_bind();
       listen_returned_ = true;
     });
