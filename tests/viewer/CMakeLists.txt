@@ -1,4 +1,4 @@
-stillslam_add_test(viewer_tests unit snapshot_board_test.cpp recorded_run_test.cpp
+stillslam_add_test(viewer_tests unit snapshot_board_test.cpp snapshot_publisher_test.cpp recorded_run_test.cpp
                    viewer_server_test.cpp
                    THREADS "SnapshotBoard.*:ViewerServerTest.*")
 target_include_directories(viewer_tests SYSTEM PRIVATE ${STILLSLAM_HTTPLIB_INCLUDE_DIR})

@@ -94,10 +94,24 @@ TEST_F(ViewerServerTest, ServesThePageItsScriptsAndThreeJs) {
     EXPECT_FALSE(response->body.empty()) << route;
   }
   EXPECT_NE(http.Get("/")->body.find("<script src=\"viewer.js\"></script>"), std::string::npos);
-  EXPECT_EQ(http.Get("/viewer.js")->get_header_value("Content-Type"), "text/javascript");
+  EXPECT_EQ(http.Get("/viewer.js")->get_header_value("Content-Type"),
+            "application/javascript; charset=utf-8");
   const auto three = http.Get("/three.min.js");
   ASSERT_TRUE(three);
   EXPECT_EQ(three->body.size(), std::filesystem::file_size(three_js_file()));
+}
+
+// A browser accepts brotli, which httplib would spend most of the viewer's CPU on for the map,
+// the frames' JSON and three.js: they go uncompressed over the loopback.
+TEST_F(ViewerServerTest, CompressesNeitherTheJsonNorTheScripts) {
+  for (const char* route : {"/api/map", "/api/frame", "/three.min.js", "/viewer.js"}) {
+    const std::string response =
+        raw(std::string("GET ") + route +
+            " HTTP/1.1\r\nHost: 127.0.0.1\r\nAccept-Encoding: gzip, deflate, br\r\n"
+            "Connection: close\r\n\r\n");
+    EXPECT_NE(response.find("HTTP/1.1 200"), std::string::npos) << route;
+    EXPECT_EQ(response.find("Content-Encoding"), std::string::npos) << route;
+  }
 }
 
 TEST_F(ViewerServerTest, ServesTheSnapshotsAsJsonAndJpeg) {

@@ -13,6 +13,13 @@ std::vector<SettingKey> viewer_setting_keys() {
       "run --viewer: a map snapshot at each new keyframe and at least every N frames, >= 1",
       kAtLeastOne, [](auto& s) -> auto& { return s.viewer.map_every_frames; }));
   keys.push_back(int_key(
+      "Viewer.framesPerSecond",
+      "run --viewer: frame snapshots (frame events and images) per second at most, >= 1",
+      kAtLeastOne, [](auto& s) -> auto& { return s.viewer.frames_per_second; }));
+  keys.push_back(int_key(
+      "Viewer.mapsPerSecond", "run --viewer: map snapshots per second at most, >= 1", kAtLeastOne,
+      [](auto& s) -> auto& { return s.viewer.maps_per_second; }));
+  keys.push_back(int_key(
       "Viewer.maxClients", "run --viewer / view: event streams served at once, >= 1", kAtLeastOne,
       [](auto& s) -> auto& { return s.viewer.max_clients; }));
   keys.push_back(int_key(

@@ -79,17 +79,21 @@ nlohmann::json to_json(const KeypointConfusion& confusion) {
 
 }  // namespace
 
-nlohmann::json frame_record_json(const FrameRecord& frame) {
+nlohmann::json stage_times_json(const std::vector<StageTime>& stage_times) {
   nlohmann::json timings = nlohmann::json::object();
-  for (const auto& stage : frame.stage_times) {
+  for (const auto& stage : stage_times) {
     timings[stage.stage] = stage.ms;
   }
+  return timings;
+}
+
+nlohmann::json frame_record_json(const FrameRecord& frame) {
   nlohmann::json entry = {{"index", frame.index},
                           {"timestamp", frame.timestamp},
                           {"state", to_string(frame.state)},
                           {"keyframe", frame.is_keyframe},
                           {"features", frame.features},
-                          {"timings_ms", timings}};
+                          {"timings_ms", stage_times_json(frame.stage_times)}};
   if (frame.inliers) {
     entry["inliers"] = *frame.inliers;
   }

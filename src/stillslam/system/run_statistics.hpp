@@ -31,6 +31,9 @@ struct FrameRecord {
   std::optional<LineCounts> lines;               // when the tracker uses line features
 };
 
+// A frame's stage times as {"stage": ms, ...} (stats.json's "timings_ms").
+[[nodiscard]] nlohmann::json stage_times_json(const std::vector<StageTime>& stage_times);
+
 // One frame as stats.json's "frames" lists it (also the viewer's live frame data).
 [[nodiscard]] nlohmann::json frame_record_json(const FrameRecord& frame);
 

@@ -61,13 +61,21 @@ std::optional<std::string> LiveContent::frame_jpeg(std::optional<std::size_t> /*
   if (!snapshot || snapshot->colour.empty()) {
     return std::nullopt;
   }
-  const std::lock_guard lock(jpeg_mutex_);
-  if (jpeg_of_ != snapshot) {
-    jpeg_ = jpeg_bytes(frame_picture(snapshot->colour, snapshot->rejection, settings_.image_width),
-                       settings_.jpeg_quality);
-    jpeg_of_ = snapshot;
+  {
+    const std::lock_guard lock(jpeg_mutex_);
+    if (jpeg_of_ == snapshot) {
+      return jpeg_;
+    }
   }
-  return jpeg_;
+  // Drawn and encoded outside the lock, so a page asking for the picture it already has never
+  // waits behind an encoding (two pages asking at once for a new one may both encode it).
+  std::string jpeg =
+      jpeg_bytes(frame_picture(snapshot->colour, snapshot->rejection, settings_.image_width),
+                 settings_.jpeg_quality);
+  const std::lock_guard lock(jpeg_mutex_);
+  jpeg_ = jpeg;
+  jpeg_of_ = snapshot;
+  return jpeg;
 }
 
 nlohmann::json LiveContent::map() const {

@@ -7,32 +7,41 @@
 #include "stillslam/util/stopwatch.hpp"
 
 namespace stillslam {
-namespace {
 
 double steady_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-}  // namespace
-
-SnapshotPublisher::SnapshotPublisher(SnapshotBoard& board, const ViewerSettings& settings)
-    : board_(board), settings_(settings) {}
+SnapshotPublisher::SnapshotPublisher(SnapshotBoard& board, const ViewerSettings& settings,
+                                     SecondsClock clock)
+    : board_(board), settings_(settings), clock_(std::move(clock)) {}
 
 void SnapshotPublisher::frame_tracked(const RgbdFrame& frame, const TrackingResult& result,
                                       const FrameRecord& record, const RgbdTracker& tracker) {
   const Stopwatch clock;
-  auto snapshot = std::make_shared<FrameSnapshot>();
-  snapshot->record = frame_record_json(record);
-  snapshot->pose = result.pose;
-  snapshot->frames_per_second = frames_per_second(steady_seconds());
-  snapshot->colour = frame.colour;  // shared: the loader decodes every frame into a new Mat
-  snapshot->rejection = result.rejection;
-  board_.publish_frame(std::move(snapshot));
+  const double now_s = clock_();
+  const double fps = frames_per_second(now_s);
+  if (now_s - last_frame_s_ >= 1.0 / settings_.frames_per_second) {
+    last_frame_s_ = now_s;
+    auto snapshot = std::make_shared<FrameSnapshot>();
+    snapshot->record = frame_record_json(record);
+    snapshot->pose = result.pose;
+    snapshot->frames_per_second = fps;
+    snapshot->colour = frame.colour;  // shared: the loader decodes every frame into a new Mat
+    snapshot->rejection = result.rejection;
+    snapshot->skipped_stage_times = std::move(skipped_stage_times_);
+    skipped_stage_times_.clear();
+    board_.publish_frame(std::move(snapshot));
+  } else {
+    skipped_stage_times_.push_back(record.stage_times);
+  }
   if (result.pose) {
     trajectory_.push_back(result.pose->translation().cast<float>());
   }
   ++frames_since_map_;
-  if (result.is_keyframe || frames_since_map_ >= settings_.map_every_frames) {
+  map_due_ = map_due_ || result.is_keyframe || frames_since_map_ >= settings_.map_every_frames;
+  if (map_due_ && now_s - last_map_s_ >= 1.0 / settings_.maps_per_second) {
+    last_map_s_ = now_s;
     publish_map(frame.index, tracker);
   }
   frame_ms_.push_back(clock.elapsed_ms());
@@ -41,6 +50,7 @@ void SnapshotPublisher::frame_tracked(const RgbdFrame& frame, const TrackingResu
 void SnapshotPublisher::publish_map(std::uint64_t frame_index, const RgbdTracker& tracker) {
   const Stopwatch clock;
   frames_since_map_ = 0;
+  map_due_ = false;
   auto snapshot = std::make_shared<MapSnapshot>();
   snapshot->frame_index = frame_index;
   if (auto view = tracker.map_view()) {

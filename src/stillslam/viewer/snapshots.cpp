@@ -23,6 +23,11 @@ nlohmann::json frame_snapshot_json(const FrameSnapshot& frame) {
   json["pose"] = pose_json_or_null(frame.pose);
   json["fps"] = frame.frames_per_second;
   json["image"] = !frame.colour.empty();
+  nlohmann::json skipped = nlohmann::json::array();
+  for (const std::vector<StageTime>& stage_times : frame.skipped_stage_times) {
+    skipped.push_back(stage_times_json(stage_times));
+  }
+  json["skipped_timings_ms"] = std::move(skipped);
   if (frame.rejection) {
     nlohmann::json boxes = nlohmann::json::array();
     for (const cv::Rect2f& box : frame.rejection->boxes) {

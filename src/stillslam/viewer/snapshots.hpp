@@ -13,6 +13,7 @@
 
 #include "stillslam/interface/map_view.hpp"
 #include "stillslam/interface/rgbd_tracker.hpp"
+#include "stillslam/system/run_statistics.hpp"
 
 namespace stillslam {
 
@@ -22,6 +23,9 @@ struct FrameSnapshot {
   double frames_per_second = 0.0;  // over the last second of the run
   cv::Mat colour;                  // the frame as the tracker got it
   std::optional<KeypointRejection> rejection;
+  // The stage times of the frames tracked since the previous snapshot and not published
+  // (Viewer.framesPerSecond), oldest first: the page's timing strip still shows every frame.
+  std::vector<std::vector<StageTime>> skipped_stage_times;
 };
 
 struct MapSnapshot {

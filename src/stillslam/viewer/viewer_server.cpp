@@ -22,6 +22,13 @@ constexpr std::size_t kMaxRequestBody = 0;  // read-only: no request carries a b
 // Threads beyond the event streams, so a page's plain requests never wait for a stream to end.
 constexpr int kRequestThreads = 6;
 constexpr auto kStreamPoll = std::chrono::milliseconds(500);
+// httplib brotli-compresses, at brotli's highest quality, every response typed text/* or exactly
+// application/json or application/javascript when the browser accepts br: with one page open on
+// a real-time Bonn run that was 88 % of the viewer threads' CPU (perf), for bytes that only cross
+// the loopback. A charset parameter keeps a type out of httplib's list, so the JSON and the
+// scripts (three.js is 600 kB) go uncompressed; the page and its style are small.
+constexpr const char* kJson = "application/json; charset=utf-8";
+constexpr const char* kJavaScript = "application/javascript; charset=utf-8";
 
 // Names the calling thread (at most 15 characters) so per-thread CPU time (top -H,
 // /proc/PID/task/*/comm, bench/viewer_cost.py) tells the viewer's threads from tracking's.
@@ -63,7 +70,7 @@ bool frame_index(const httplib::Request& request, std::optional<std::size_t>& in
 
 void send_json(httplib::Response& response, const nlohmann::json& json) {
   response.set_header("Cache-Control", "no-store");
-  response.set_content(json.dump(), "application/json");
+  response.set_content(json.dump(), kJson);
 }
 
 std::string event(const std::string& name, const nlohmann::json& data) {
@@ -164,10 +171,10 @@ class ViewerServer::Impl {
     add_asset("/", viewer_assets::index_html, "text/html; charset=utf-8");
     add_asset("/index.html", viewer_assets::index_html, "text/html; charset=utf-8");
     add_asset("/viewer.css", viewer_assets::viewer_css, "text/css");
-    add_asset("/page_probe.js", viewer_assets::page_probe_js, "text/javascript");
-    add_asset("/viewer.js", viewer_assets::viewer_js, "text/javascript");
-    add_asset("/map_scene.js", viewer_assets::map_scene_js, "text/javascript");
-    add_asset("/three.min.js", three_js_, "text/javascript");
+    add_asset("/page_probe.js", viewer_assets::page_probe_js, kJavaScript);
+    add_asset("/viewer.js", viewer_assets::viewer_js, kJavaScript);
+    add_asset("/map_scene.js", viewer_assets::map_scene_js, kJavaScript);
+    add_asset("/three.min.js", three_js_, kJavaScript);
     server_.Get("/api/info", [this](const httplib::Request&, httplib::Response& response) {
       send_json(response, content_.info());
     });

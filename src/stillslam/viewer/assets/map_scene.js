@@ -89,10 +89,71 @@ function frustumSegments(size) {
   return segments.map((p) => new THREE.Vector3(p[0], p[1], p[2]));
 }
 
-function lineGeometry(flat) {
-  const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.Float32BufferAttribute(flat, 3));
-  return geometry;
+// Runs `draw` at most `hz` times a second however often it is asked for, the last ask always
+// served (a timer, then an animation frame: a hidden tab draws nothing). The page redraws only
+// when something changed (a snapshot arrived, the user moved the view), never in a loop.
+class Throttle {
+  constructor(draw, hz) {
+    this.draw = draw;
+    this.interval = 1000 / hz;
+    this.last = -Infinity;
+    this.timer = null;
+  }
+
+  request() {
+    if (this.timer !== null) return;
+    const wait = Math.max(0, this.last + this.interval - performance.now());
+    // Drawn in an animation frame, where the browser presents a canvas drawn (a WebGL canvas
+    // drawn from a plain timer came out black in headless Chromium's screenshots).
+    this.timer = setTimeout(() => requestAnimationFrame(() => {
+      this.timer = null;
+      this.last = performance.now();
+      this.draw();
+    }), wait);
+  }
+}
+
+// Redraws of the 3-D view per second, at most: enough to follow a camera moving at walking
+// pace and to orbit smoothly, a third of what redrawing on every 30 Hz frame cost.
+const MAX_RENDER_HZ = 20;
+
+// One layer's vertex positions in a preallocated Float32Array that grows by doubling: a map
+// snapshot writes into it and re-uploads the same GL buffer instead of making a new geometry,
+// material and buffer each time. Layers are never culled, as their bounds change in place.
+class PositionBuffer {
+  constructor(object) {
+    this.object = object;
+    object.frustumCulled = false;
+    this.allocate(3 * 1024);
+  }
+
+  allocate(floats) {
+    if (this.object.geometry) this.object.geometry.dispose();
+    this.array = new Float32Array(floats);
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position',
+                          new THREE.BufferAttribute(this.array, 3).setUsage(THREE.DynamicDrawUsage));
+    geometry.setDrawRange(0, 0);
+    this.object.geometry = geometry;
+  }
+
+  // Puts `count` vertices, written by fill(array) as x, y, z, ..., in place of the old ones.
+  write(count, fill) {
+    if (3 * count > this.array.length) {
+      let floats = this.array.length;
+      while (floats < 3 * count) floats *= 2;
+      this.allocate(floats);
+    }
+    fill(this.array);
+    const position = this.object.geometry.getAttribute('position');
+    position.updateRange = { offset: 0, count: 3 * count };
+    position.needsUpdate = true;
+    this.object.geometry.setDrawRange(0, count);
+  }
+
+  set(flat) {
+    this.write(flat.length / 3, (array) => array.set(flat));
+  }
 }
 
 class MapScene {
@@ -111,6 +172,20 @@ class MapScene {
     grid.position.y = -1.2;
     this.scene.add(grid);
     this.layers = {};
+    this.buffers = {};
+    this.addLayer('landmarks', new THREE.Points(undefined, new THREE.PointsMaterial(
+        { color: 0xc8ccd4, size: 2, sizeAttenuation: false })));
+    this.addLayer('keyframes', new THREE.LineSegments(undefined,
+        new THREE.LineBasicMaterial({ color: 0x5fb3f3 })));
+    this.addLayer('covisibility', new THREE.LineSegments(undefined, new THREE.LineBasicMaterial(
+        { color: 0x7a5cff, transparent: true, opacity: 0.35 })));
+    this.layers.covisibility.visible = false;
+    this.addLayer('trajectory', new THREE.Line(undefined,
+        new THREE.LineBasicMaterial({ color: 0xe05fd3 })));
+    this.addLayer('truth', new THREE.Line(undefined,
+        new THREE.LineBasicMaterial({ color: 0x56d364 })));
+    this.painter = new Throttle(() => this.renderer.render(this.scene, this.camera),
+                                MAX_RENDER_HZ);
     this.drawnLandmarks = 0;
     this.drawnKeyframes = 0;
     this.follow = false;
@@ -122,10 +197,18 @@ class MapScene {
     this.resize();
   }
 
+  addLayer(name, object) {
+    this.layers[name] = object;
+    this.buffers[name] = new PositionBuffer(object);
+    this.world.add(object);
+  }
+
   makeCurrentCamera() {
     const flat = [];
     for (const p of frustumSegments(0.12)) flat.push(p.x, p.y, p.z);
-    const camera = new THREE.LineSegments(lineGeometry(flat),
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(flat, 3));
+    const camera = new THREE.LineSegments(geometry,
                                           new THREE.LineBasicMaterial({ color: 0xff9f1c }));
     camera.matrixAutoUpdate = false;
     camera.visible = false;
@@ -142,35 +225,30 @@ class MapScene {
     this.render();
   }
 
-  replace(name, object) {
-    if (this.layers[name]) {
-      this.world.remove(this.layers[name]);
-      this.layers[name].geometry.dispose();
-      this.layers[name].material.dispose();
-    }
-    this.layers[name] = object;
-    if (object) this.world.add(object);
-  }
-
   setMap(map) {
-    const points = [];
-    for (const p of map.landmarks) points.push(p[0], p[1], p[2]);
-    this.replace('landmarks', new THREE.Points(lineGeometry(points), new THREE.PointsMaterial(
-        { color: 0xc8ccd4, size: 2, sizeAttenuation: false })));
-    this.drawnLandmarks = points.length / 3;
+    const landmarks = map.landmarks;
+    this.buffers.landmarks.write(landmarks.length, (array) => {
+      landmarks.forEach((p, i) => { array[3 * i] = p[0]; array[3 * i + 1] = p[1]; array[3 * i + 2] = p[2]; });
+    });
+    this.drawnLandmarks = landmarks.length;
 
-    const frusta = [];
+    const template = this.frustumTemplate;
     const centres = {};
-    for (const keyframe of map.keyframes) {
-      const m = poseMatrix(keyframe.pose);
-      for (const p of this.frustumTemplate) {
-        const q = p.clone().applyMatrix4(m);
-        frusta.push(q.x, q.y, q.z);
+    const m = new THREE.Matrix4();
+    const q = new THREE.Vector3();
+    this.buffers.keyframes.write(map.keyframes.length * template.length, (array) => {
+      let i = 0;
+      for (const keyframe of map.keyframes) {
+        m.copy(poseMatrix(keyframe.pose));
+        for (const p of template) {
+          q.copy(p).applyMatrix4(m);
+          array[i++] = q.x;
+          array[i++] = q.y;
+          array[i++] = q.z;
+        }
+        centres[keyframe.id] = keyframe.pose;
       }
-      centres[keyframe.id] = keyframe.pose;
-    }
-    this.replace('keyframes', new THREE.LineSegments(lineGeometry(frusta),
-        new THREE.LineBasicMaterial({ color: 0x5fb3f3 })));
+    });
     this.drawnKeyframes = map.keyframes.length;
 
     const edges = [];
@@ -178,15 +256,14 @@ class MapScene {
       if (!centres[a] || !centres[b]) continue;
       edges.push(centres[a][0], centres[a][1], centres[a][2], centres[b][0], centres[b][1], centres[b][2]);
     }
-    const covisibility = new THREE.LineSegments(lineGeometry(edges), new THREE.LineBasicMaterial(
-        { color: 0x7a5cff, transparent: true, opacity: 0.35 }));
-    covisibility.visible = this.showCovisibility || false;
-    this.replace('covisibility', covisibility);
+    this.buffers.covisibility.set(edges);
 
-    this.setLine('trajectory', map.trajectory || [], 0xe05fd3);
+    const trajectory = map.trajectory || [];
+    this.buffers.trajectory.set(trajectory);
     if (!this.framed && this.drawnLandmarks > 0) {
       this.framed = true;
-      this.control.frame(this.viewBox(points, map.trajectory || []));
+      this.control.frame(this.viewBox(this.buffers.landmarks.array.subarray(0, 3 * landmarks.length),
+                                      trajectory));
     }
     this.render();
   }
@@ -221,20 +298,13 @@ class MapScene {
     return box;
   }
 
-  setLine(name, flat, color) {
-    const line = new THREE.Line(lineGeometry(flat), new THREE.LineBasicMaterial({ color }));
-    if (this.layers[name]) line.visible = this.layers[name].visible;
-    this.replace(name, line);
-  }
-
   setGroundTruth(flat) {
-    this.setLine('truth', flat, 0x56d364);
+    this.buffers.truth.set(flat);
     this.render();
   }
 
   setVisible(name, visible) {
-    if (name === 'covisibility') this.showCovisibility = visible;
-    if (this.layers[name]) this.layers[name].visible = visible;
+    this.layers[name].visible = visible;
     this.render();
   }
 
@@ -256,9 +326,11 @@ class MapScene {
     this.render();
   }
 
+  // Asks for a redraw (served within 1 / MAX_RENDER_HZ s; many asks, one redraw).
   render() {
-    this.renderer.render(this.scene, this.camera);
+    this.painter.request();
   }
 }
 
 window.StillslamMapScene = MapScene;
+window.StillslamThrottle = Throttle;

@@ -88,7 +88,15 @@ class TimingStrip {
 
 const scene = new window.StillslamMapScene($('map-view'));
 const strip = new TimingStrip($('timings'), $('timing-legend'), 200);
+// The strip is redrawn at most as often as the 3-D view (map_scene.js), not on every event.
+const stripPainter = new window.StillslamThrottle(() => strip.draw(), 20);
 let imageBusy = false;
+// The frame's JPEG is fetched and decoded only while its view is on screen and the tab shown.
+let frameInView = true;
+new IntersectionObserver((entries) => {
+  frameInView = entries[entries.length - 1].isIntersecting;
+}).observe($('frame-image').parentElement);
+const frameShown = () => frameInView && document.visibilityState === 'visible';
 
 function showFrame(frame, withImage) {
   $('frame-index').textContent = frame.index;
@@ -103,7 +111,7 @@ function showFrame(frame, withImage) {
   scene.setCurrentPose(frame.pose);
   $('frame-placeholder').classList.toggle('hidden', !!frame.image);
   $('frame-image').classList.toggle('hidden', !frame.image);
-  if (withImage && frame.image && !imageBusy) {
+  if (withImage && frame.image && !imageBusy && frameShown()) {
     imageBusy = true;
     $('frame-image').src = `api/frame.jpg?index=${frame.index}`;
   }
@@ -145,8 +153,9 @@ function live() {
   const events = new EventSource('api/events');
   events.addEventListener('frame', (e) => {
     const frame = JSON.parse(e.data);
+    for (const timings of frame.skipped_timings_ms || []) strip.push(timings);
     strip.push(frame.timings_ms);
-    strip.draw();
+    stripPainter.request();
     showFrame(frame, true);
   });
   events.addEventListener('map', () => refreshMap());
