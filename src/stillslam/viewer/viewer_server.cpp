@@ -1,8 +1,11 @@
 #include "stillslam/viewer/viewer_server.hpp"
 
+#include <pthread.h>
+
 #include <atomic>
 #include <charconv>
 #include <chrono>
+#include <functional>
 #include <thread>
 
 #include <fmt/format.h>
@@ -19,6 +22,35 @@ constexpr std::size_t kMaxRequestBody = 0;  // read-only: no request carries a b
 // Threads beyond the event streams, so a page's plain requests never wait for a stream to end.
 constexpr int kRequestThreads = 6;
 constexpr auto kStreamPoll = std::chrono::milliseconds(500);
+// httplib brotli-compresses, at brotli's highest quality, every response typed text/* or exactly
+// application/json or application/javascript when the browser accepts br: with one page open on
+// a real-time Bonn run that was 88 % of the viewer threads' CPU (perf), for bytes that only cross
+// the loopback. A charset parameter keeps a type out of httplib's list, so the JSON and the
+// scripts (three.js is 600 kB) go uncompressed; the page and its style are small.
+constexpr const char* kJson = "application/json; charset=utf-8";
+constexpr const char* kJavaScript = "application/javascript; charset=utf-8";
+
+// Names the calling thread (at most 15 characters) so per-thread CPU time (top -H,
+// /proc/PID/task/*/comm, bench/viewer_cost.py) tells the viewer's threads from tracking's.
+void name_this_thread(const char* name) {
+  pthread_setname_np(pthread_self(), name);
+}
+
+// httplib's thread pool with its threads named "viewer-http".
+class NamedThreadPool final : public httplib::TaskQueue {
+ public:
+  explicit NamedThreadPool(std::size_t threads) : pool_(threads) {}
+  void enqueue(std::function<void()> task) override {
+    pool_.enqueue([task = std::move(task)] {
+      name_this_thread("viewer-http");
+      task();
+    });
+  }
+  void shutdown() override { pool_.shutdown(); }
+
+ private:
+  httplib::ThreadPool pool_;
+};
 
 // "index" of the query: a frame number, or nullopt when absent; false when not a number.
 bool frame_index(const httplib::Request& request, std::optional<std::size_t>& index) {
@@ -38,7 +70,7 @@ bool frame_index(const httplib::Request& request, std::optional<std::size_t>& in
 
 void send_json(httplib::Response& response, const nlohmann::json& json) {
   response.set_header("Cache-Control", "no-store");
-  response.set_content(json.dump(), "application/json");
+  response.set_content(json.dump(), kJson);
 }
 
 std::string event(const std::string& name, const nlohmann::json& data) {
@@ -56,7 +88,7 @@ class ViewerServer::Impl {
         three_js_(read_three_js()) {
     const int threads = settings.max_clients + kRequestThreads;
     server_.new_task_queue = [threads] {
-      return new httplib::ThreadPool(static_cast<std::size_t>(threads));
+      return new NamedThreadPool(static_cast<std::size_t>(threads));
     };
     server_.set_payload_max_length(kMaxRequestBody);
     server_.set_read_timeout(5, 0);
@@ -108,6 +140,7 @@ class ViewerServer::Impl {
     }
     port_ = port;
     thread_ = std::thread([this] {
+      name_this_thread("viewer-accept");
       server_.listen_after_bind();
       listen_returned_ = true;
     });
@@ -138,10 +171,10 @@ class ViewerServer::Impl {
     add_asset("/", viewer_assets::index_html, "text/html; charset=utf-8");
     add_asset("/index.html", viewer_assets::index_html, "text/html; charset=utf-8");
     add_asset("/viewer.css", viewer_assets::viewer_css, "text/css");
-    add_asset("/page_probe.js", viewer_assets::page_probe_js, "text/javascript");
-    add_asset("/viewer.js", viewer_assets::viewer_js, "text/javascript");
-    add_asset("/map_scene.js", viewer_assets::map_scene_js, "text/javascript");
-    add_asset("/three.min.js", three_js_, "text/javascript");
+    add_asset("/page_probe.js", viewer_assets::page_probe_js, kJavaScript);
+    add_asset("/viewer.js", viewer_assets::viewer_js, kJavaScript);
+    add_asset("/map_scene.js", viewer_assets::map_scene_js, kJavaScript);
+    add_asset("/three.min.js", three_js_, kJavaScript);
     server_.Get("/api/info", [this](const httplib::Request&, httplib::Response& response) {
       send_json(response, content_.info());
     });
