@@ -2,8 +2,9 @@
 # Scores a stillslam binary on the composites make_composites.sh wrote: one deterministic run per
 # sequence (default settings), then one table row each with the dynamic-keypoint recall and
 # precision against dynaug's ground-truth masks, ATE (RMSE, m), its ratio to the clean base's on
-# the same frames, and lost frames.
-#   [JOBS=N] bench/dynaug/score.sh BINARY SEQUENCES OUT [NAME...]
+# the same frames, and lost frames; then where the rejection's errors lie (a second table).
+#   [JOBS=N] [SET="Key=value ..."] bench/dynaug/score.sh BINARY SEQUENCES OUT [NAME...]
+# SET: settings every run (the clean base too) gets as --set.
 # SEQUENCES holds the <scenario>_s<seed>/ folders; runs go to OUT/<name>/; the clean base is
 # the 7-Scenes base itself on as many frames (OUT/clean/). A run whose OUT/<name>/metrics.json
 # exists is not run again: delete OUT (or the folder) to score a new binary.
@@ -19,9 +20,11 @@ fi
 base="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)/shared/data/7scenes_redkitchen_f000-599"
 frames=$(grep -vc "^#" "$sequences/${names[0]}/rgb.txt")
 mkdir -p "$out"
+extra=()
+for setting in ${SET:-}; do extra+=(--set "$setting"); done
 run() {  # name dataset [options]
   [[ -f "$out/$1/metrics.json" ]] && return 0
-  "$binary" run --dataset "$2" --out "$out/$1" --deterministic "${@:3}" \
+  "$binary" run --dataset "$2" --out "$out/$1" --deterministic "${@:3}" ${extra[@]+"${extra[@]}"} \
     >"$out/$1.log" 2>&1 || { echo "score.sh: run on $1 failed, see $out/$1.log" >&2; return 1; }
 }
 # JOBS runs at a time (default 1: timings in stats.json are then comparable).
@@ -49,4 +52,25 @@ for name in names:
     recall, precision = truth.get("recall"), truth.get("precision")
     fmt = lambda v: "-" if v is None else f"{v:.3f}"
     print(f"| {name} | {fmt(recall)} | {fmt(precision)} | {ate:.4f} | {ate / clean_ate:.2f} | {stats['lost']} |")
+# Where the errors lie (eval/keypoint_errors.hpp): false positives by place, misses by the step
+# that let them through, as counts (and shares of the row's false positives / misses).
+fp_kinds = ["at_feet", "rim_3px", "rim_10px", "rim_30px", "farther"]
+fn_kinds = ["undetected", "outside_box", "outside_mask", "judged_static", "inside_mask"]
+print()
+print("| sequence | false pos. | " + " | ".join(fp_kinds) + " | misses | " + " | ".join(fn_kinds) + " |")
+print("|---|" + "---:|" * (len(fp_kinds) + len(fn_kinds) + 2))
+for name in names:
+    truth = (load(name)[0].get("dynamics") or {}).get("ground_truth") or {}
+    errors = truth.get("errors")
+    if errors is None:
+        print(f"| {name} | (no breakdown: an older binary) |")
+        continue
+    cells = []
+    for side, kinds, total in (("false_positive", fp_kinds, truth["false_positive"]),
+                               ("false_negative", fn_kinds, truth["false_negative"])):
+        cells.append(str(total))
+        for kind in kinds:
+            count = errors[side][kind]
+            cells.append(f"{count} ({100 * count / total:.0f} %)" if total else str(count))
+    print(f"| {name} | " + " | ".join(cells) + " |")
 PY

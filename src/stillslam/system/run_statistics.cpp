@@ -77,6 +77,21 @@ nlohmann::json to_json(const KeypointConfusion& confusion) {
   return json;
 }
 
+nlohmann::json to_json(const KeypointErrors& errors) {
+  return {{"false_positive",
+           {{"at_feet", errors.at_feet},
+            {"rim_3px", errors.rim_3px},
+            {"rim_10px", errors.rim_10px},
+            {"rim_30px", errors.rim_30px},
+            {"farther", errors.farther}}},
+          {"false_negative",
+           {{"undetected", errors.undetected},
+            {"outside_box", errors.outside_box},
+            {"outside_mask", errors.outside_mask},
+            {"judged_static", errors.judged_static},
+            {"inside_mask", errors.inside_mask}}}};
+}
+
 }  // namespace
 
 nlohmann::json frame_record_json(const FrameRecord& frame) {
@@ -106,6 +121,9 @@ nlohmann::json frame_record_json(const FrameRecord& frame) {
                          {"dynamic_frame", frame.dynamic_frame}};
     if (frame.confusion) {
       entry["dynamics"]["confusion"] = to_json(*frame.confusion);
+    }
+    if (frame.errors) {
+      entry["dynamics"]["errors"] = to_json(*frame.errors);
     }
   }
   if (frame.lines) {
@@ -137,6 +155,7 @@ nlohmann::json RunStatistics::skipped_json() const {
 
 nlohmann::json RunStatistics::dynamics_json() const {
   KeypointConfusion total;
+  KeypointErrors errors;
   bool scored = false;
   long rejected = 0;
   long dynamic_frames = 0;
@@ -152,6 +171,9 @@ nlohmann::json RunStatistics::dynamics_json() const {
       total += *frame.confusion;
       scored = true;
     }
+    if (frame.errors) {
+      errors += *frame.errors;
+    }
   }
   if (!any) {
     return nullptr;
@@ -159,6 +181,7 @@ nlohmann::json RunStatistics::dynamics_json() const {
   nlohmann::json summary = {{"rejected_keypoints", rejected}, {"dynamic_frames", dynamic_frames}};
   if (scored) {
     summary["ground_truth"] = to_json(total);
+    summary["ground_truth"]["errors"] = to_json(errors);
   }
   return summary;
 }

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stillslam/eval/keypoint_errors.hpp"
 #include "stillslam/interface/rgbd_tracker.hpp"
 #include "stillslam/io/ground_truth_masks.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
@@ -27,6 +28,7 @@ struct FrameRecord {
   int regions = 0;
   bool dynamic_frame = false;
   std::optional<KeypointConfusion> confusion;
+  std::optional<KeypointErrors> errors;          // where the confusion's errors lie (same frames)
   std::optional<EnhancementReport> enhancement;  // blur and deblurring, when measured
   std::optional<LineCounts> lines;               // when the tracker uses line features
 };

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "stillslam/eval/keypoint_errors.hpp"
 #include "stillslam/report/keypoint_overlay.hpp"
 #include "stillslam/system/frame_source.hpp"
 #include "stillslam/util/atomic_file.hpp"
@@ -81,6 +82,9 @@ RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
       if (!mask.empty()) {
         record.confusion =
             score_keypoints(mask, result.rejection->rejected, result.rejection->kept);
+        record.errors =
+            explain_keypoint_errors(mask, result.rejection->rejected, result.rejection->kept,
+                                    {result.rejection->boxes, result.rejection->dynamic_mask});
       }
       if (!options.rejection_pictures.empty()) {
         write_png_atomically(options.rejection_pictures / fmt::format("{:06d}.png", frame.index),
