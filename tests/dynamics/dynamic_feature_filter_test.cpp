@@ -74,5 +74,43 @@ TEST_F(DynamicFeatureFilterTest, CombinedGivesUpWhenTooFewStaticPointsWouldRemai
   EXPECT_EQ(result.dynamic_count(), 0);
 }
 
+// A corner 1 px right of the person's mask (cols 100-149) is in the mask margin; with depth it
+// stays when it lies on the wall behind him, and goes when its depth is his.
+class MaskMarginDepthTest : public ::testing::Test {
+ protected:
+  OrbFeatures features = features_at({{151, 200}, {120, 200}});
+  std::vector<SemanticRegion> regions = {
+      region("person", {100, 100, 100, 200}, MotionCategory::dynamic, 1.0, true)};
+  cv::Mat grey = cv::Mat(480, 640, CV_8U, cv::Scalar(128));
+
+  std::vector<bool> classify(const cv::Mat& depth) {
+    DynamicsSettings settings;
+    settings.mobility.min_static_points = 0;
+    settings.margin_behind_sigmas = 3.0;  // off by default
+    DynamicFeatureFilter filter(settings, PinholeCamera(500, 500, 320, 240, 640, 480));
+    return filter.classify(grey, features, regions, depth).dynamic;
+  }
+
+  static cv::Mat person_before(float behind) {
+    cv::Mat depth(480, 640, CV_32F, cv::Scalar(behind));
+    depth(cv::Rect(0, 0, 150, 480)).setTo(2.0F);
+    return depth;
+  }
+};
+
+TEST_F(MaskMarginDepthTest, WithoutDepthTheMarginDecides) {
+  EXPECT_EQ(classify({}), (std::vector<bool>{true, true}));
+}
+
+TEST_F(MaskMarginDepthTest, ACornerOnTheWallBehindIsKept) {
+  EXPECT_EQ(classify(person_before(3.0F)), (std::vector<bool>{false, true}));
+}
+
+TEST_F(MaskMarginDepthTest, ACornerAtThePersonsDepthOrWithoutAReadingIsRejected) {
+  // 2 mm behind: within the noise at 2 m (sigma about 6 mm).
+  EXPECT_EQ(classify(person_before(2.002F)), (std::vector<bool>{true, true}));
+  EXPECT_EQ(classify(person_before(0.0F)), (std::vector<bool>{true, true}));
+}
+
 }  // namespace
 }  // namespace stillslam

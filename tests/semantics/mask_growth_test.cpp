@@ -130,12 +130,20 @@ TEST(DepthLayerMask, StopsAtTheStepToACounterInsideTheDepthBand) {
   // Of what is not the person only the dropout rim (closed into the silhouette) is kept.
   EXPECT_LE(cv::countNonZero(mask & ~truth), cv::countNonZero(rim & ~truth)) << "the counter";
 
-  // Without the step test (the default) the band takes the counter too.
+  // Without the step test and the support plane (the defaults) the band takes the counter too.
   settings.depth.surface_step_relative = 0.0;
   const auto banded = masked({person_box({240, 50, 160, 380})}, depth, settings);
   ASSERT_TRUE(banded[0].has_mask());
   EXPECT_GT(cv::countNonZero(full_image_mask(banded[0], depth.size()) & ~truth),
             cv::countNonZero(truth) / 4);
+
+  // The support plane removes it without the step test: the counter is a plane in the box's
+  // lowest rows that the person's core is not on (support_plane.hpp).
+  settings.depth.support.sigmas = 3.0;
+  const auto supported = masked({person_box({240, 50, 160, 380})}, depth, settings);
+  ASSERT_TRUE(supported[0].has_mask());
+  EXPECT_LE(cv::countNonZero(full_image_mask(supported[0], depth.size()) & ~truth),
+            cv::countNonZero(rim & ~truth));
 }
 
 TEST(MaskGrowth, LeavesADetectionWithoutAMaskAlone) {

@@ -21,10 +21,14 @@ struct Membership {
   std::vector<std::vector<bool>> in_box;   // [region][keypoint]
   std::vector<std::vector<bool>> in_mask;  // [region][keypoint]
   std::vector<bool> in_movable_box;        // [keypoint]
+  std::vector<bool> in_dynamic_mask;       // [keypoint]: in the mask of a dynamic class
 
   Membership(const OrbFeatures& features, const std::vector<SemanticRegion>& regions,
-             int mask_margin)
-      : in_box(regions.size()), in_mask(regions.size()), in_movable_box(features.size(), false) {
+             int mask_margin, const cv::Mat& depth, double behind_sigmas)
+      : in_box(regions.size()),
+        in_mask(regions.size()),
+        in_movable_box(features.size(), false),
+        in_dynamic_mask(features.size(), false) {
     for (std::size_t r = 0; r < regions.size(); ++r) {
       in_box[r].assign(features.size(), false);
       in_mask[r].assign(features.size(), false);
@@ -32,8 +36,13 @@ struct Membership {
         const cv::Point2f pixel = features.keypoints[i].pt;
         if (regions[r].in_box(pixel)) {
           in_box[r][i] = true;
-          in_mask[r][i] = regions[r].near_mask(pixel, mask_margin);
+          // Within the margin but on the background behind the outline: not the object.
+          in_mask[r][i] = regions[r].in_mask(pixel) ||
+                          (regions[r].near_mask(pixel, mask_margin) &&
+                           !regions[r].behind_mask(pixel, mask_margin, depth, behind_sigmas));
           in_movable_box[i] = in_movable_box[i] || regions[r].is_movable();
+          in_dynamic_mask[i] =
+              in_dynamic_mask[i] || (in_mask[r][i] && is_dynamic_class(regions[r]));
         }
       }
     }
@@ -51,7 +60,8 @@ DynamicFeatureFilter::DynamicFeatureFilter(DynamicsSettings settings, PinholeCam
 
 DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
                                                      const OrbFeatures& features,
-                                                     const std::vector<SemanticRegion>& regions) {
+                                                     const std::vector<SemanticRegion>& regions,
+                                                     const cv::Mat& depth) {
   const std::size_t n = features.size();
   DynamicClassification result;
   result.dynamic.assign(n, false);
@@ -60,7 +70,8 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
   if (strategy == DynamicStrategy::none) {
     return result;
   }
-  const Membership membership(features, regions, settings_.mask_margin_px);
+  const Membership membership(features, regions, settings_.mask_margin_px, depth,
+                              settings_.margin_behind_sigmas);
   if (strategy == DynamicStrategy::ground_truth) {
     // The masks are the truth: every object moves, every keypoint on one is dynamic.
     result.dynamic_frame = !regions.empty();
@@ -84,6 +95,15 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
   }
   result.dynamic_frame = is_dynamic_frame(mask_mobility, settings_.mobility);
 
+  // combined leaves out of a potentially dynamic region the keypoints on a person in front of
+  // it: they move with the person, whom his own mask rejects, and would make a still chair he
+  // walks past "moving" (on the dynaug close composite most of the false positives farther
+  // than 30 px from any person were such chairs and tables). ypl counts them, as its paper;
+  // combined too unless Dynamics.regionOwnPoints is set.
+  const bool own_points_only = strategy == DynamicStrategy::combined && settings_.region_own_points;
+  const auto own_point = [&](std::size_t r, std::size_t i) {
+    return membership.in_mask[r][i] && !(own_points_only && membership.in_dynamic_mask[i]);
+  };
   EpipolarEvidence evidence;
   const bool uses_epipolar = strategy != DynamicStrategy::mobility;
   if (uses_epipolar) {
@@ -100,13 +120,16 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
     if (strategy == DynamicStrategy::combined) {
       std::fill(judged.begin(), judged.end(), false);
       for (std::size_t r = 0; r < regions.size(); ++r) {
-        const std::vector<bool>& in_mask = membership.in_mask[r];
+        std::vector<bool> own(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          own[i] = own_point(r, i);
+        }
         if (!is_potential_class(regions[r]) ||
-            std::count(in_mask.begin(), in_mask.end(), true) < settings_.region_state.min_points) {
+            std::count(own.begin(), own.end(), true) < settings_.region_state.min_points) {
           continue;
         }
         for (std::size_t i = 0; i < n; ++i) {
-          judged[i] = judged[i] || in_mask[i];
+          judged[i] = judged[i] || own[i];
         }
       }
     }
@@ -130,7 +153,7 @@ DynamicClassification DynamicFeatureFilter::classify(const cv::Mat& grey,
     int points = 0;
     int outliers = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (membership.in_mask[r][i] && evidence.measured(i)) {
+      if (own_point(r, i) && evidence.measured(i)) {
         ++points;
         outliers += outlier[i] ? 1 : 0;
       }

@@ -43,9 +43,12 @@ class DynamicFeatureFilter {
   DynamicFeatureFilter(DynamicsSettings settings, PinholeCamera camera);
 
   // `grey` is the image the features come from; it is remembered for the next frame's
-  // epipolar test, so frames must come in order.
+  // epipolar test, so frames must come in order. `depth` (CV_32F metres, optional) lets a
+  // keypoint within the mask margin that lies behind the mask stay (see
+  // DynamicsSettings::margin_behind_sigmas).
   DynamicClassification classify(const cv::Mat& grey, const OrbFeatures& features,
-                                 const std::vector<SemanticRegion>& regions);
+                                 const std::vector<SemanticRegion>& regions,
+                                 const cv::Mat& depth = {});
 
  private:
   DynamicsSettings settings_;

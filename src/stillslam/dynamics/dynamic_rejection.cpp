@@ -117,7 +117,7 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
     recut_from_depth(detections, image.depth, image.grey.size(), settings_.masks);
   }
   outcome.regions = make_semantic_regions(std::move(detections), settings_.policy);
-  outcome.classification = filter_.classify(image.grey, features, outcome.regions);
+  outcome.classification = filter_.classify(image.grey, features, outcome.regions, image.depth);
   const std::vector<bool>& dynamic = outcome.classification.dynamic;
   for (std::size_t i = 0; i < dynamic.size(); ++i) {
     if (dynamic[i]) {

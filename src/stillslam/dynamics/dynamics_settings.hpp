@@ -83,6 +83,15 @@ struct DynamicsSettings {
   // recall against the ground-truth masks was 0.91 / 0.94 / 0.97 with 0 / 1 / 2 px, precision
   // 0.84 / 0.86 / 0.84.
   int mask_margin_px = 2;
+  // Dynamics.maskMarginBehindSigmas: ... unless, with depth, the keypoint's reading lies this
+  // many sigmas of the axial depth noise (camera/depth_noise.hpp) behind the mask's nearest
+  // reading in the margin: a corner on the background side of the outline, which the still
+  // scene keeps. 0 (the default) disables it; 3 is measured with the support plane in README.
+  double margin_behind_sigmas = 0.0;
+  // Dynamics.regionOwnPoints: combined judges a potentially dynamic region (eq. 4) by its own
+  // keypoints only, leaving out those in a person's mask in front of it (see
+  // dynamic_feature_filter.cpp); false (the default) counts them, as ypl does.
+  bool region_own_points = false;
   // Dynamics.carriedMaskMaxAgeMs: in real-time mode, how old an earlier frame's detections may
   // be and still be carried to a frame the detector has not reached (warped, then re-cut from
   // this frame's depth: carried_detections.hpp); older ones are not used. carried_mask_study

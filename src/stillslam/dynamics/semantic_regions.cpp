@@ -1,8 +1,11 @@
 #include "stillslam/dynamics/semantic_regions.hpp"
 
 #include <array>
+#include <cmath>
 
 #include <opencv2/imgproc.hpp>
+
+#include "stillslam/camera/depth_noise.hpp"
 
 namespace stillslam {
 
@@ -18,6 +21,36 @@ std::vector<SemanticRegion> make_semantic_regions(std::vector<Detection> detecti
     regions.push_back({std::move(detection), motion});
   }
   return regions;
+}
+
+bool SemanticRegion::behind_mask(cv::Point2f pixel, int margin, const cv::Mat& depth,
+                                 double sigmas) const {
+  if (sigmas <= 0.0 || depth.type() != CV_32FC1 || !detection.has_mask()) {
+    return false;
+  }
+  const cv::Point at(static_cast<int>(std::lround(pixel.x)),
+                     static_cast<int>(std::lround(pixel.y)));
+  const cv::Rect image(0, 0, depth.cols, depth.rows);
+  if (!image.contains(at)) {
+    return false;
+  }
+  const float z = depth.at<float>(at);
+  if (!(z > 0.0F)) {
+    return false;
+  }
+  float nearest = 0.0F;
+  const cv::Rect window =
+      cv::Rect(at.x - margin, at.y - margin, 2 * margin + 1, 2 * margin + 1) & image;
+  for (int v = window.y; v < window.y + window.height; ++v) {
+    const float* row = depth.ptr<float>(v);
+    for (int u = window.x; u < window.x + window.width; ++u) {
+      if (row[u] > 0.0F && (nearest == 0.0F || row[u] < nearest) &&
+          covers(detection, cv::Point2f(static_cast<float>(u), static_cast<float>(v)))) {
+        nearest = row[u];
+      }
+    }
+  }
+  return nearest > 0.0F && z - nearest > sigmas * axial_depth_sigma(nearest);
 }
 
 bool SemanticRegion::near_mask(cv::Point2f pixel, int margin) const {

@@ -18,6 +18,11 @@ struct SemanticRegion {
   [[nodiscard]] bool in_mask(cv::Point2f pixel) const { return covers(detection, pixel); }
   // Inside the mask or within `margin` pixels of it (sampled on a circle of that radius).
   [[nodiscard]] bool near_mask(cv::Point2f pixel, int margin) const;
+  // Whether `pixel`'s reading in `depth` (CV_32F metres, 0 = none) lies more than `sigmas`
+  // of the axial depth noise behind the nearest reading of the mask within `margin` pixels:
+  // a corner on the background side of the outline. False without a reading to compare.
+  [[nodiscard]] bool behind_mask(cv::Point2f pixel, int margin, const cv::Mat& depth,
+                                 double sigmas) const;
   [[nodiscard]] bool is_movable() const {
     return motion.category == MotionCategory::dynamic ||
            motion.category == MotionCategory::potentially_dynamic;

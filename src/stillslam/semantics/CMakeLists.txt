@@ -16,6 +16,7 @@ target_sources(stillslam PRIVATE
   portrait_mask_settings.cpp
   portrait_segmenter.cpp
   sha256.cpp
+  support_plane.cpp
   depth_segments.cpp)
 # default_models_dir() looks for models relative to the repository the binary was built from.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/model_registry.cpp

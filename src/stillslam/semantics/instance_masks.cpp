@@ -296,6 +296,10 @@ cv::Mat segment_layer(const cv::Mat& depth, const cv::Rect& box, float layer,
                    : 0;
     }
   }
+  if (const std::optional<InversePlane> support = find_support_plane(
+          mask, depth_roi, local_core, settings.floor_rows_fraction, settings.support)) {
+    remove_plane_pixels(mask, depth_roi, *support, settings.support.sigmas);
+  }
   remove_floor_near_feet(mask, depth_roi, ramp, settings);
   if (settings.close_radius_px > 0) {
     const int size = 2 * settings.close_radius_px + 1;

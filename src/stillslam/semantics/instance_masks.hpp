@@ -11,6 +11,7 @@
 #include "stillslam/semantics/depth_segments.hpp"
 #include "stillslam/semantics/detection.hpp"
 #include "stillslam/semantics/mask_growth.hpp"
+#include "stillslam/semantics/support_plane.hpp"
 
 namespace stillslam {
 
@@ -55,6 +56,9 @@ struct DepthMaskSettings {
   // opening alone: 0.900 / 0.938, and Bonn crowd's ATE 0.021 -> 0.037 m).
   double floor_min_vertical_run = 0.06;
   double floor_strip_min_width = 0.4;
+  // Before both: the plane the object stands on, fitted in the same rows, is not the object
+  // (support_plane.hpp), wherever in the box it shows.
+  SupportPlaneSettings support;
 };
 
 struct MaskFusionSettings {

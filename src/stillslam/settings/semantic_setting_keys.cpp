@@ -172,6 +172,16 @@ std::vector<SettingKey> semantic_setting_keys() {
       "a keypoint this close (px) to a moving object's mask is on the object, >= 0", kNonNegative,
       [](auto& s) -> auto& { return s.dynamics.mask_margin_px; }));
   keys.push_back(real_key(
+      "Dynamics.maskMarginBehindSigmas", {},
+      "a keypoint in the mask margin whose depth lies this many depth-noise sigmas behind the "
+      "mask's nearest depth there is background, >= 0; 0 = the margin alone decides",
+      kNonNegativeReal, [](auto& s) -> auto& { return s.dynamics.margin_behind_sigmas; }));
+  keys.push_back(flag_key(
+      "Dynamics.regionOwnPoints",
+      "1 = combined judges a potentially dynamic region by its own keypoints, not those in a "
+      "person's mask in front of it; 0 = all in its mask (default)",
+      [](auto& s) -> auto& { return s.dynamics.region_own_points; }));
+  keys.push_back(real_key(
       "Semantics.maskAreaRatio", {},
       "t_o of eq. 4: a mask covering less of its box than this is replaced by the box, in [0, 1]",
       kUnitInterval, [](auto& s) -> auto& { return s.masks.fusion.min_area_ratio; }));
@@ -185,6 +195,12 @@ std::vector<SettingKey> semantic_setting_keys() {
       "> 0: a depth-layer mask keeps what its core reaches over one surface (neighbouring "
       "depths within this share of the depth); 0 = anything in the depth band, >= 0",
       kNonNegativeReal, [](auto& s) -> auto& { return s.masks.depth.surface_step_relative; }));
+  keys.push_back(real_key(
+      "Semantics.maskSupportSigmas", {},
+      "a depth-layer mask loses the plane its object stands on (fitted in the box's floor "
+      "rows, off the box's core): pixels within this many depth-noise sigmas of it, >= 0; "
+      "0 = keep them",
+      kNonNegativeReal, [](auto& s) -> auto& { return s.masks.depth.support.sigmas; }));
   keys.push_back(real_key(
       "Semantics.segmentJump", {},
       "depth_segments: neighbours whose depths differ by more than this share are two "

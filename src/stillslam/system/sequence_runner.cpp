@@ -87,8 +87,11 @@ RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
                                     {result.rejection->boxes, result.rejection->dynamic_mask});
       }
       if (!options.rejection_pictures.empty()) {
+        // The moving mask and the boxes under the keypoints, as the viewer draws them.
+        cv::Mat objects = frame.colour.clone();
+        draw_dynamic_objects(objects, *result.rejection);
         write_png_atomically(options.rejection_pictures / fmt::format("{:06d}.png", frame.index),
-                             draw_keypoint_rejection(frame.colour, *result.rejection, mask));
+                             draw_keypoint_rejection(objects, *result.rejection, mask));
       }
     }
     for (FrameObserver* observer : options.observers) {
