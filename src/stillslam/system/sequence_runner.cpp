@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "stillslam/eval/keypoint_errors.hpp"
 #include "stillslam/report/keypoint_overlay.hpp"
 #include "stillslam/system/frame_source.hpp"
 #include "stillslam/util/atomic_file.hpp"
@@ -81,10 +82,16 @@ RunOutput run_sequence(const FrameSequence& dataset, RgbdTracker& tracker,
       if (!mask.empty()) {
         record.confusion =
             score_keypoints(mask, result.rejection->rejected, result.rejection->kept);
+        record.errors =
+            explain_keypoint_errors(mask, result.rejection->rejected, result.rejection->kept,
+                                    {result.rejection->boxes, result.rejection->dynamic_mask});
       }
       if (!options.rejection_pictures.empty()) {
+        // The moving mask and the boxes under the keypoints, as the viewer draws them.
+        cv::Mat objects = frame.colour.clone();
+        draw_dynamic_objects(objects, *result.rejection);
         write_png_atomically(options.rejection_pictures / fmt::format("{:06d}.png", frame.index),
-                             draw_keypoint_rejection(frame.colour, *result.rejection, mask));
+                             draw_keypoint_rejection(objects, *result.rejection, mask));
       }
     }
     for (FrameObserver* observer : options.observers) {
