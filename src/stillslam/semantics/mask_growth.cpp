@@ -7,12 +7,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "stillslam/camera/depth_reading.hpp"
+
 namespace stillslam {
 namespace {
-
-bool has_reading(float z) {
-  return z > 0.0F && std::isfinite(z);
-}
 
 // The depths the mask covers, widened by the margin: the grown part stays in the layer.
 std::pair<float, float> depth_band(const Detection& detection, const cv::Mat& depth,
@@ -24,7 +22,7 @@ std::pair<float, float> depth_band(const Detection& detection, const cv::Mat& de
     const unsigned char* mask = detection.mask.ptr<unsigned char>(v);
     const float* row = depth.ptr<float>(roi.y + v);
     for (int u = 0; u < roi.width; ++u) {
-      if (mask[u] != 0 && has_reading(row[roi.x + u])) {
+      if (mask[u] != 0 && has_depth_reading(row[roi.x + u])) {
         low = std::min(low, row[roi.x + u]);
         high = std::max(high, row[roi.x + u]);
       }
@@ -71,7 +69,7 @@ void grow_mask_past_box(Detection& detection, const cv::Mat& depth,
       const bool on_edge =
           v == roi.y || u == roi.x || u == roi.x + roi.width - 1 || v == roi.y + roi.height - 1;
       if (on_edge && grown.at<unsigned char>(v - outer.y, u - outer.x) != 0 &&
-          has_reading(depth.at<float>(v, u))) {
+          has_depth_reading(depth.at<float>(v, u))) {
         frontier.emplace_back(u, v);
       }
     }
@@ -88,7 +86,7 @@ void grow_mask_past_box(Detection& detection, const cv::Mat& depth,
       }
       unsigned char& mark = grown.at<unsigned char>(q - outer.tl());
       const float zq = depth.at<float>(q);
-      if (mark != 0 || !has_reading(zq) || zq < low || zq > high ||
+      if (mark != 0 || !has_depth_reading(zq) || zq < low || zq > high ||
           !same_surface(z, zq, step_relative)) {
         continue;
       }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "stillslam/camera/depth_noise.hpp"
+#include "stillslam/camera/depth_reading.hpp"
 
 namespace stillslam {
 namespace {
@@ -15,10 +16,6 @@ struct Reading {
   float z = 0.0F;
 };
 
-bool has_reading(float z) {
-  return z > 0.0F && std::isfinite(z);
-}
-
 // The layer's readings in `rows` of the box, every `stride`-th one (the fit needs a few
 // hundred, not all of a close person's).
 std::vector<Reading> layer_readings(const cv::Mat& mask, const cv::Mat& depth_roi,
@@ -28,7 +25,7 @@ std::vector<Reading> layer_readings(const cv::Mat& mask, const cv::Mat& depth_ro
     const auto* in = mask.ptr<unsigned char>(v);
     const float* z = depth_roi.ptr<float>(v);
     for (int u = area.x; u < area.x + area.width; ++u) {
-      if (in[u] != 0 && has_reading(z[u])) {
+      if (in[u] != 0 && has_depth_reading(z[u])) {
         all.push_back({u, v, z[u]});
       }
     }
@@ -145,7 +142,7 @@ void remove_plane_pixels(cv::Mat& mask, const cv::Mat& depth_roi, const InverseP
     auto* out = mask.ptr<unsigned char>(v);
     const float* z = depth_roi.ptr<float>(v);
     for (int u = 0; u < mask.cols; ++u) {
-      if (out[u] != 0 && has_reading(z[u]) && on_plane(plane, u, v, z[u], sigmas)) {
+      if (out[u] != 0 && has_depth_reading(z[u]) && on_plane(plane, u, v, z[u], sigmas)) {
         out[u] = 0;
       }
     }
