@@ -4,11 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <vector>
 
+#include <ceres/ceres.h>
+
+#include "optimize/ceres_point_line_scheme.hpp"
 #include "optimize/synthetic_scene.hpp"
 #include "stillslam/optimize/point_line_pose_solver.hpp"
+#include "stillslam/optimize/reprojection_cost.hpp"
 
 namespace stillslam {
 namespace {
@@ -29,6 +34,15 @@ std::optional<LineObservation> observe_line(const PinholeCamera& camera, const S
 
 LineSegment3d random_segment(std::mt19937& rng) {
   return test::random_segment(rng);
+}
+
+// A wrong match: the observed segment moved `shift` pixels sideways.
+void move_sideways(LineObservation& observation, double shift) {
+  LineMeasurement& measurement = observation.measurement;
+  const Eigen::Vector2d direction = (measurement.end - measurement.start).normalized();
+  const Eigen::Vector2d normal(-direction.y(), direction.x());
+  measurement.start += shift * normal;
+  measurement.end += shift * normal;
 }
 
 TEST(LineReprojectionCost, AnalyticJacobianMatchesFiniteDifferencesOnTheManifold) {
@@ -86,13 +100,8 @@ TEST(PointLinePose, LinesAloneRecoverTheTruePoseAndFlagTheOutliers) {
       continue;
     }
     const bool is_gross = unit(rng) < 0.15;
-    if (is_gross) {  // a wrong match: the segment moved 20-40 px sideways
-      const Eigen::Vector2d direction =
-          (observation->measurement.end - observation->measurement.start).normalized();
-      const Eigen::Vector2d normal(-direction.y(), direction.x());
-      const double shift = 20.0 + 20.0 * unit(rng);
-      observation->measurement.start += shift * normal;
-      observation->measurement.end += shift * normal;
+    if (is_gross) {
+      move_sideways(*observation, 20.0 + 20.0 * unit(rng));
     }
     lines.push_back(*observation);
     gross.push_back(is_gross);
@@ -144,6 +153,150 @@ TEST(PointLinePose, PointsAndLinesTogetherBeatTheInitialGuess) {
   EXPECT_LT(translation_error, 0.01);
   EXPECT_GE(result.point_inliers, 12);
   EXPECT_GE(result.line_inliers, 12);
+}
+
+// The hand-written solve's line terms (Jacobian, weights) against Ceres on the same weighted
+// least-squares problem, without kernels or outliers: both must reach the same minimum.
+TEST(PointLinePose, HandWrittenSolveReachesTheMinimumCeresFinds) {
+  const PinholeCamera camera = test::synthetic_camera();
+  std::mt19937 rng(34);
+  const SE3 truth = test::synthetic_keyframe_pose(2, 0.2);
+  std::vector<PoseObservation> points;
+  while (points.size() < 30) {
+    const Eigen::Vector3d point = truth.inverse() * test::synthetic_point(rng, -1.5, 1.5);
+    if (auto measurement = test::observe(camera, test::kSyntheticBf, truth, point,
+                                         points.size() % 2 == 0, 0, rng)) {
+      points.push_back({point, *measurement, false});
+    }
+  }
+  std::vector<LineObservation> lines;
+  while (lines.size() < 20) {
+    if (auto observation = observe_line(camera, truth, random_segment(rng), 1.0, rng)) {
+      lines.push_back(*observation);
+    }
+  }
+  const PointLineWeights weights{0.7, 0.4};
+  const SE3 initial = test::perturb(truth, 0.03, 0.02, rng);
+
+  Se3Parameters pose = to_parameters(initial);
+  ceres::Problem problem;
+  problem.AddParameterBlock(pose.data(), kSe3AmbientSize, new Se3Manifold);
+  const ProjectionIntrinsics intrinsics(camera, test::kSyntheticBf);
+  std::vector<Eigen::Vector3d> positions;
+  positions.reserve(points.size());
+  for (const PoseObservation& observation : points) {
+    KeypointMeasurement measurement = observation.measurement;
+    measurement.weight *= weights.point;
+    positions.push_back(observation.point_world);
+    problem.AddResidualBlock(make_reprojection_cost(intrinsics, measurement).release(), nullptr,
+                             pose.data(), positions.back().data());
+    problem.SetParameterBlockConstant(positions.back().data());
+  }
+  for (const LineObservation& observation : lines) {
+    LineMeasurement measurement = observation.measurement;
+    measurement.weight *= weights.line;
+    problem.AddResidualBlock(new LineReprojectionCost(camera, observation.line_world, measurement),
+                             nullptr, pose.data());
+  }
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = 100;
+  options.function_tolerance = 1e-14;
+  options.gradient_tolerance = 1e-14;
+  options.parameter_tolerance = 1e-14;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  const SE3 reference = se3_from_parameters(pose.data());
+
+  PointLinePoseSettings settings;
+  settings.pose.rounds = 1;
+  settings.pose.robust_rounds = 0;
+  settings.pose.iterations_per_round = 100;
+  settings.chi2_line = 1e9;  // keep every observation: the comparison is of the minimum
+  settings.pose.chi2_mono = 1e9;
+  settings.pose.chi2_stereo = 1e9;
+  const PointLinePoseResult result = optimize_pose_points_lines(initial, camera, test::kSyntheticBf,
+                                                                points, lines, weights, settings);
+  const double apart =
+      (result.T_camera_world.inverse().translation() - reference.inverse().translation()).norm();
+  const double angle = (result.T_camera_world.inverse() * reference).rotation_angle();
+  const double moved = (initial.inverse().translation() - reference.inverse().translation()).norm();
+  std::cout << "[ point-line pose ] hand-written vs Ceres minimum: " << apart << " m, " << angle
+            << " rad apart (the start was " << moved << " m off)\n";
+  EXPECT_GT(moved, 0.01);
+  EXPECT_LT(apart, 1e-7);
+  EXPECT_LT(angle, 1e-8);
+  EXPECT_EQ(result.point_inliers, 30);
+  EXPECT_EQ(result.line_inliers, 20);
+}
+
+// The whole scheme (Huber kernels, 4 rounds, outliers re-classified after each) against the same
+// scheme on Ceres run to convergence, on a frame with gross outliers of both kinds: the same
+// classification and the same pose. Ceres with its default tolerances (what the tracker ran
+// before) stops short of that pose; the distance is printed for comparison.
+TEST(PointLinePose, HandWrittenSchemeMatchesTheConvergedCeresScheme) {
+  const PinholeCamera camera = test::synthetic_camera();
+  std::mt19937 rng(35);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const SE3 truth = test::synthetic_keyframe_pose(2, 0.2);
+  std::vector<PoseObservation> points;
+  while (points.size() < 200) {
+    const Eigen::Vector3d point = truth.inverse() * test::synthetic_point(rng, -1.5, 1.5);
+    auto measurement = test::observe(camera, test::kSyntheticBf, truth, point, unit(rng) < 0.6,
+                                     static_cast<int>(points.size() % 4), rng);
+    if (!measurement) {
+      continue;
+    }
+    if (unit(rng) < 0.1) {
+      test::make_gross_outlier(*measurement, 15.0 + 15.0 * unit(rng), rng);
+    }
+    points.push_back({point, *measurement, false});
+  }
+  std::vector<LineObservation> lines;
+  while (lines.size() < 60) {
+    auto observation = observe_line(camera, truth, random_segment(rng), 0.7, rng);
+    if (!observation) {
+      continue;
+    }
+    if (unit(rng) < 0.15) {
+      move_sideways(*observation, 20.0 + 20.0 * unit(rng));
+    }
+    lines.push_back(*observation);
+  }
+  const SE3 initial = test::perturb(truth, 0.03, 0.02, rng);
+  const PointLineWeights weights{1.0, 0.4};
+
+  std::vector<PoseObservation> reference_points = points;
+  std::vector<LineObservation> reference_lines = lines;
+  const SE3 reference =
+      test::ceres_point_line_scheme(initial, camera, test::kSyntheticBf, reference_points,
+                                    reference_lines, weights, test::converged_ceres_scheme());
+  std::vector<PoseObservation> default_points = points;
+  std::vector<LineObservation> default_lines = lines;
+  const SE3 ceres_default = test::ceres_point_line_scheme(initial, camera, test::kSyntheticBf,
+                                                          default_points, default_lines, weights);
+  const PointLinePoseResult result =
+      optimize_pose_points_lines(initial, camera, test::kSyntheticBf, points, lines, weights);
+
+  const auto apart = [](const SE3& a, const SE3& b) {
+    return (a.inverse().translation() - b.inverse().translation()).norm();
+  };
+  std::cout << "[ point-line pose ] hand-written vs converged Ceres scheme: "
+            << apart(result.T_camera_world, reference)
+            << " m; Ceres with default tolerances vs converged: " << apart(ceres_default, reference)
+            << " m\n";
+  EXPECT_LT(apart(result.T_camera_world, reference), 1e-7);
+  EXPECT_LT((result.T_camera_world.inverse() * reference).rotation_angle(), 1e-7);
+  int outliers = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(points[i].is_outlier, reference_points[i].is_outlier) << "point " << i;
+    outliers += points[i].is_outlier ? 1 : 0;
+  }
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    EXPECT_EQ(lines[i].is_outlier, reference_lines[i].is_outlier) << "line " << i;
+    outliers += lines[i].is_outlier ? 1 : 0;
+  }
+  EXPECT_GE(outliers, 20);  // the gross ones: the classification was put to the test
 }
 
 TEST(PointLineWeighting, FollowsEquations11And12) {

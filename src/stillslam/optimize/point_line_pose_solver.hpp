@@ -1,41 +1,42 @@
 #pragma once
 // Pose-only optimisation from points and lines together (YPL-SLAM eq 9): point reprojection
 // errors and line endpoint distances (eq 8), each under a Huber kernel (eq 10), weighted by
-// lambda_p and lambda_l (eqs 11-12), solved with Ceres on SE(3). As ORB-SLAM2's pose
-// optimisation it runs rounds: after each, every observation is classified by its chi-square
-// and the outliers sit out the next round.
+// lambda_p and lambda_l (eqs 11-12). As ORB-SLAM2's pose optimisation it runs rounds: after
+// each, every observation is classified by its chi-square and the outliers sit out the next
+// round.
 //
-// Ceres rather than pose_optimizer.cpp's hand-written LM: this is the reference that the later
-// slice wiring lines into tracking can time against; the residuals are the ones local BA will
-// share.
+// The solve is pose_optimizer's hand-written Levenberg-Marquardt with the line terms in the same
+// 6x6 normal equations, 3x faster than a Ceres problem per round for one 6-dof block
+// (bench/optimize_bench.cpp, BM_PointLinePose*). It runs the rounds the Ceres solve ran and
+// reaches the minimum of each: on 1994 solves of real Bonn and 7-Scenes frames its pose was
+// within 5e-9 m of the Ceres scheme run to convergence, with the same inliers, where Ceres with
+// its default 1e-6 function tolerance had stopped up to 3.7 mm short (README, issue 14). This
+// adapter turns eq 12's weights into the solve's terms and reports the inliers of each kind.
 #include <span>
 
 #include "stillslam/camera/pinhole_camera.hpp"
 #include "stillslam/features/line_settings.hpp"
-#include "stillslam/geometry/plucker_line.hpp"
 #include "stillslam/geometry/se3.hpp"
-#include "stillslam/optimize/line_reprojection_cost.hpp"
 #include "stillslam/optimize/point_line_weights.hpp"
 #include "stillslam/optimize/pose_optimizer.hpp"
 
 namespace stillslam {
 
-// One frame segment matched to a map line.
-struct LineObservation {
-  PluckerLine line_world;
-  LineMeasurement measurement;
-  bool is_outlier = false;  // in: start excluded; out: the final classification
-};
+// The rounds of the point-line solve: as many as `points` runs, but each continuing from the
+// last round's pose, with eq 10's kernels in every round and no early stop (the scheme the
+// Ceres solve had: tests/optimize/ceres_point_line_scheme.hpp).
+[[nodiscard]] inline PoseOptimizerSettings point_line_rounds(PoseOptimizerSettings points) {
+  points.restart_each_round = false;
+  points.robust_rounds = points.rounds;
+  points.min_inliers = 0;
+  return points;
+}
 
 struct PointLinePoseSettings {
-  int rounds = 4;
-  int iterations_per_round = 10;
-  double chi2_mono = kChi2Mono95;
-  double chi2_stereo = kChi2Stereo95;
+  PoseOptimizerSettings pose = point_line_rounds({});  // rounds, iterations, point gates
   // Two endpoint distances: 2 degrees of freedom, 95 %.
   double chi2_line = kChi2Mono95;
   double line_huber_delta_px = PointLineWeightSettings{}.huber_delta_px;
-  int min_observations = 3;  // points plus lines; fewer: the pose is left as it is
 };
 
 struct PointLinePoseResult {
@@ -51,9 +52,5 @@ struct PointLinePoseResult {
     const SE3& initial_T_camera_world, const PinholeCamera& camera, double bf,
     std::span<PoseObservation> points, std::span<LineObservation> lines,
     const PointLineWeights& weights, const PointLinePoseSettings& settings = {});
-
-// Chi-square of a line observation at a pose: inv_sigma2 |e|^2 with e of eq 8.
-[[nodiscard]] double line_chi2(const PinholeCamera& camera, const SE3& T_camera_world,
-                               const LineObservation& observation);
 
 }  // namespace stillslam

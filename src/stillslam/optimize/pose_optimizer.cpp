@@ -6,6 +6,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "stillslam/optimize/line_reprojection_cost.hpp"
+
 namespace stillslam {
 namespace {
 
@@ -38,9 +40,14 @@ struct NormalEquations {
 
 class PoseProblem {
  public:
-  PoseProblem(const ProjectionIntrinsics& intrinsics, std::span<const PoseObservation> observations,
+  PoseProblem(const ProjectionIntrinsics& intrinsics, const Eigen::Matrix3d& k_line,
+              std::span<const PoseObservation> observations, const PoseLineTerms& lines,
               const PoseOptimizerSettings& settings)
-      : intrinsics_(intrinsics), observations_(observations), settings_(settings) {}
+      : intrinsics_(intrinsics),
+        k_line_(k_line),
+        observations_(observations),
+        lines_(lines),
+        settings_(settings) {}
 
   void set_robust(bool robust) { robust_ = robust; }
 
@@ -63,6 +70,12 @@ class PoseProblem {
         accumulate<2>(point_camera, observation.measurement, linearise, equations);
       }
     }
+    for (const LineObservation& observation : lines_.lines) {
+      if (!observation.is_outlier) {
+        accumulate_line(observation.line_world.transformed(T_camera_world), observation.measurement,
+                        linearise, equations);
+      }
+    }
     return equations;
   }
 
@@ -75,20 +88,46 @@ class PoseProblem {
     const double chi2 = measurement.inv_sigma2 * error.squaredNorm();
     const double delta2 = kDim == 3 ? settings_.chi2_stereo : settings_.chi2_mono;
     const RobustCost robust = huber(chi2, delta2, robust_);
-    equations.cost += measurement.weight * robust.rho;
+    // lambda_p is 1 without lines: the product leaves ORB-SLAM2's weights exactly as they are.
+    const double weight = measurement.weight * lines_.point_weight;
+    equations.cost += weight * robust.rho;
     if (!linearise) {
       return;
     }
     const Eigen::Matrix<double, kDim, 6> jacobian =
         projection_jacobian<kDim>(intrinsics_, point_camera) *
         camera_point_pose_jacobian(point_camera);
-    const double information = measurement.weight * measurement.inv_sigma2 * robust.weight;
+    const double information = weight * measurement.inv_sigma2 * robust.weight;
     equations.hessian.noalias() += information * jacobian.transpose() * jacobian;
     equations.gradient.noalias() += information * jacobian.transpose() * error;
   }
 
+  // Eq 8: the endpoints' distances to the projected line; eq 10's Huber on their norm.
+  void accumulate_line(const PluckerLine& line_camera, const LineMeasurement& measurement,
+                       bool linearise, NormalEquations& equations) const {
+    const LineErrorWithJacobian error = line_error(k_line_, line_camera.moment(), measurement);
+    if (!error.error.allFinite()) {
+      return;  // the line passes through the camera centre: no image line, no pull
+    }
+    const double weight = measurement.weight * lines_.line_weight;
+    const double chi2 = measurement.inv_sigma2 * error.error.squaredNorm();
+    const double delta2 = measurement.inv_sigma2 * lines_.huber_delta_px * lines_.huber_delta_px;
+    const RobustCost robust = huber(chi2, delta2, robust_);
+    equations.cost += weight * robust.rho;
+    if (!linearise) {
+      return;
+    }
+    const Eigen::Matrix<double, 2, 6> jacobian =
+        error.d_error_d_moment * line_moment_pose_jacobian(line_camera);
+    const double information = weight * measurement.inv_sigma2 * robust.weight;
+    equations.hessian.noalias() += information * jacobian.transpose() * jacobian;
+    equations.gradient.noalias() += information * jacobian.transpose() * error.error;
+  }
+
   ProjectionIntrinsics intrinsics_;
+  Eigen::Matrix3d k_line_;
   std::span<const PoseObservation> observations_;
+  const PoseLineTerms& lines_;
   const PoseOptimizerSettings& settings_;
   bool robust_ = true;
 };
@@ -144,19 +183,21 @@ SE3 levenberg_marquardt(const PoseProblem& problem, SE3 pose, int iterations) {
 
 PoseOptimizationResult optimize_pose(const SE3& initial_T_camera_world, const PinholeCamera& camera,
                                      double bf, std::span<PoseObservation> observations,
-                                     const PoseOptimizerSettings& settings) {
+                                     const PoseOptimizerSettings& settings,
+                                     const PoseLineTerms& lines) {
   PoseOptimizationResult result;
   result.T_camera_world = initial_T_camera_world;
-  const auto count_inliers = [&observations] {
-    return static_cast<int>(std::count_if(observations.begin(), observations.end(),
-                                          [](const PoseObservation& o) { return !o.is_outlier; }));
+  const auto inliers = [](auto& kind) {
+    return static_cast<int>(
+        std::count_if(kind.begin(), kind.end(), [](const auto& o) { return !o.is_outlier; }));
   };
-  if (static_cast<int>(observations.size()) < settings.min_observations) {
+  const auto count_inliers = [&] { return inliers(observations) + inliers(lines.lines); };
+  if (static_cast<int>(observations.size() + lines.lines.size()) < settings.min_observations) {
     result.inlier_count = count_inliers();
     return result;
   }
   const ProjectionIntrinsics intrinsics(camera, bf);
-  PoseProblem problem(intrinsics, observations, settings);
+  PoseProblem problem(intrinsics, line_projection_matrix(camera), observations, lines, settings);
   SE3 pose = initial_T_camera_world;
   for (int round = 0; round < settings.rounds; ++round) {
     if (settings.restart_each_round) {
@@ -174,6 +215,10 @@ PoseOptimizationResult optimize_pose(const SE3& initial_T_camera_world, const Pi
       observation.is_outlier =
           !chi2 ||
           *chi2 > chi2_threshold(observation.measurement, settings.chi2_mono, settings.chi2_stereo);
+    }
+    for (LineObservation& observation : lines.lines) {
+      const double chi2 = line_chi2(camera, pose, observation.line_world, observation.measurement);
+      observation.is_outlier = !std::isfinite(chi2) || chi2 > lines.chi2_line;
     }
     if (count_inliers() < settings.min_inliers) {
       break;

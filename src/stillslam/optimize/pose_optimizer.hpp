@@ -6,12 +6,18 @@
 //
 // Hand-written Gauss-Newton/LM on the 6x6 normal equations rather than Ceres: the problem has
 // one 6-dof block, so Ceres' per-solve set-up dominates (bench/optimize_bench.cpp measures both).
+//
+// Lines (YPL-SLAM eq 9) enter the same normal equations: a matched segment adds its two endpoint
+// distances to the projected map line (eq 8) under a Huber kernel (eq 10), the point and line
+// terms scaled by lambda_p and lambda_l (eqs 11-12, point_line_weights.hpp).
 #include <span>
 
 #include <Eigen/Core>
 
 #include "stillslam/camera/pinhole_camera.hpp"
+#include "stillslam/geometry/plucker_line.hpp"
 #include "stillslam/geometry/se3.hpp"
+#include "stillslam/optimize/line_measurement.hpp"
 #include "stillslam/optimize/reprojection.hpp"
 
 namespace stillslam {
@@ -23,6 +29,25 @@ struct PoseObservation {
   // In: observations already known to be outliers start excluded (they are re-tested after the
   // first round). Out: the final classification.
   bool is_outlier = false;
+};
+
+// One frame segment matched to a map line.
+struct LineObservation {
+  PluckerLine line_world;
+  LineMeasurement measurement;
+  bool is_outlier = false;  // in: start excluded; out: the final classification
+};
+
+// The line terms of a pose solve and the weights of eq 9. Without lines and with
+// point_weight = 1 the solve is ORB-SLAM2's.
+struct PoseLineTerms {
+  std::span<LineObservation> lines;
+  double point_weight = 1.0;  // lambda_p, multiplies every point measurement's weight
+  double line_weight = 1.0;   // lambda_l, multiplies every line measurement's weight
+  // Eq 10's delta on a line's error (the norm of its two endpoint distances), pixels.
+  double huber_delta_px = 2.0;
+  // Two endpoint distances: 2 degrees of freedom, 95 %.
+  double chi2_line = kChi2Mono95;
 };
 
 struct PoseOptimizerSettings {
@@ -44,10 +69,12 @@ struct PoseOptimizationResult {
   int rounds_run = 0;
 };
 
-// Optimises T_camera_world; the observations' is_outlier flags are read and rewritten.
+// Optimises T_camera_world; the observations' is_outlier flags (points and lines) are read and
+// rewritten. inlier_count counts both kinds.
 [[nodiscard]] PoseOptimizationResult optimize_pose(const SE3& initial_T_camera_world,
                                                    const PinholeCamera& camera, double bf,
                                                    std::span<PoseObservation> observations,
-                                                   const PoseOptimizerSettings& settings = {});
+                                                   const PoseOptimizerSettings& settings = {},
+                                                   const PoseLineTerms& lines = {});
 
 }  // namespace stillslam

@@ -2,6 +2,7 @@
 
 #include "stillslam/map/map_line.hpp"
 #include "stillslam/map/map_point.hpp"
+#include "stillslam/optimize/line_reprojection_cost.hpp"
 #include "stillslam/optimize/point_line_pose_solver.hpp"
 
 namespace stillslam {
@@ -88,12 +89,8 @@ int refine_frame_pose(Frame& frame, const PoseOptimizerSettings& settings,
     inliers = result.inlier_count;
   } else {
     PointLinePoseSettings solve;
-    solve.rounds = settings.rounds;
-    solve.iterations_per_round = settings.iterations_per_round;
-    solve.chi2_mono = settings.chi2_mono;
-    solve.chi2_stereo = settings.chi2_stereo;
+    solve.pose = point_line_rounds(settings);
     solve.line_huber_delta_px = line_terms.huber_delta_px;
-    solve.min_observations = settings.min_observations;
     const PointLinePoseResult result =
         optimize_pose_points_lines(*frame.pose(), frame.rig().camera, frame.rig().bf, observations,
                                    lines, line_terms.weights, solve);
