@@ -87,6 +87,16 @@ TEST_F(SlamSequences, DeterministicModeReproducesBitForBit) {
   expect_identical_runs(path("det-a"), path("det-b"));
 }
 
+// With lines: line landmarks in bundle adjustment once keyframes are made (runs used to part
+// there: bundle_adjuster eliminated points and lines in the order malloc happened to place them).
+TEST_F(SlamSequences, DeterministicModeWithLinesReproducesBitForBit) {
+  const std::string settings =
+      std::string(kNoDetector) + " --max-frames 120 --set Lines.enabled=1 --set Lines.detector=fld";
+  run(path("static"), "det-lines-a", settings);
+  run(path("static"), "det-lines-b", settings);
+  expect_identical_runs(path("det-lines-a"), path("det-lines-b"));
+}
+
 // The same with the default strategy: the detector and the dynamics stage on every frame.
 TEST_F(SlamSequences, DeterministicModeWithTheDetectorReproducesBitForBit) {
   STILLSLAM_REQUIRE_SHARED(models, "models/yolox_nano");

@@ -1,7 +1,8 @@
 // Lines in bundle adjustment (YPL-SLAM section 3.5): the orthonormal 4-dof manifold keeps the
 // Plücker constraint and its Jacobians match finite differences; the line term's Jacobian for
 // the line block matches finite differences through the manifold; a BA over lines recovers
-// perturbed poses and lines, and reports wrong line matches as outliers.
+// perturbed poses and lines, and reports wrong line matches as outliers; a points-and-lines solve
+// is bit-for-bit the same wherever the heap puts the solver's blocks.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -294,9 +295,10 @@ TEST(BundleAdjusterWithLines, LinesAloneRecoverPerturbedPosesAndLines) {
             0.12 * bundle.problem.line_observations.size());
 }
 
-TEST(BundleAdjusterWithLines, WrongLineMatchesAreReportedAsOutliers) {
-  LineBundle bundle = make_line_bundle(6, 80, 0.1, 45);
-  test::SyntheticBundleSpec spec;  // points and lines in one problem
+// Points and lines in one problem: 150 points of the point scene's sweep of 6 keyframes (the
+// line bundle's, which must have been made with 6 keyframes).
+void add_points(LineBundle& bundle) {
+  test::SyntheticBundleSpec spec;
   spec.keyframes = 6;
   spec.keyframe_spacing = 0.2;
   spec.points = 150;
@@ -311,6 +313,11 @@ TEST(BundleAdjusterWithLines, WrongLineMatchesAreReportedAsOutliers) {
               1e-9)
         << "both scenes must share the keyframe sweep";
   }
+}
+
+TEST(BundleAdjusterWithLines, WrongLineMatchesAreReportedAsOutliers) {
+  LineBundle bundle = make_line_bundle(6, 80, 0.1, 45);
+  ASSERT_NO_FATAL_FAILURE(add_points(bundle));
 
   const BundleAdjustmentResult result = bundle_adjust(bundle.problem);
 
@@ -332,6 +339,45 @@ TEST(BundleAdjusterWithLines, WrongLineMatchesAreReportedAsOutliers) {
   EXPECT_EQ(wrong_flagged, wrong);
   EXPECT_LT(right_flagged, 0.12 * (flagged.size() - wrong));
   EXPECT_LT(worst_centre_error(bundle), 0.005);
+}
+
+// Bit-for-bit equal solutions of one points-and-lines problem, whatever the heap looked like
+// when the solver allocated its parameter blocks. Ceres eliminates one group's blocks in address
+// order, and points and lines share the eliminated group: with each kind in a vector of its own,
+// which kind went first depended on where malloc put the two vectors, and so did the last bits
+// of the solution (deterministic runs with lines parted after a few keyframes). The heap is
+// reshaped before each solve by holding blocks of sizes around the solver's own.
+TEST(BundleAdjusterWithLines, PointsAndLinesSolveTheSameWhereverTheHeapPutsThem) {
+  LineBundle bundle = make_line_bundle(6, 80, 0.0, 47);
+  ASSERT_NO_FATAL_FAILURE(add_points(bundle));
+  const BundleProblem& problem = bundle.problem;
+
+  BundleProblem first = problem;
+  bundle_adjust(first);
+  std::vector<std::vector<char>> held;
+  for (int trial = 0; trial < 40; ++trial) {
+    held.emplace_back(static_cast<std::size_t>(1 + 512 * trial));  // a hole-maker of its own size
+    if (trial % 3 == 0) {
+      held.erase(held.begin());  // and a freed hole before it
+    }
+    BundleProblem again = problem;
+    bundle_adjust(again);
+    for (std::size_t k = 0; k < first.keyframes.size(); ++k) {
+      ASSERT_EQ(first.keyframes[k].T_camera_world.translation(),
+                again.keyframes[k].T_camera_world.translation())
+          << "trial " << trial << ", keyframe " << k;
+      ASSERT_EQ(first.keyframes[k].T_camera_world.rotation().coeffs(),
+                again.keyframes[k].T_camera_world.rotation().coeffs())
+          << "trial " << trial << ", keyframe " << k;
+    }
+    for (std::size_t l = 0; l < first.lines.size(); ++l) {
+      ASSERT_EQ(first.lines[l].line_world.direction(), again.lines[l].line_world.direction());
+      ASSERT_EQ(first.lines[l].line_world.moment(), again.lines[l].line_world.moment());
+    }
+    for (std::size_t p = 0; p < first.points.size(); ++p) {
+      ASSERT_EQ(first.points[p].position_world, again.points[p].position_world);
+    }
+  }
 }
 
 TEST(BundleAdjusterWithLines, ALineObservationNamingAMissingLineIsAnError) {

@@ -1,8 +1,11 @@
 #include "stillslam/optimize/bundle_adjuster.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <ceres/ceres.h>
 
@@ -72,27 +75,31 @@ struct ObservationSet {
   std::vector<bool> lines;
 };
 
-// One landmark kind's parameter blocks and what a pass needs to know of them; the solver's
-// steps over blocks are written once for both kinds.
-template <typename Block>
-struct LandmarkBlocks {
-  std::vector<Block> values;
+// One kind's parameter blocks (`Size` doubles each, one after another in the solver's parameter
+// buffer) and what a pass needs to know of them; the solver's steps over blocks are written once
+// for every kind.
+template <int Size>
+struct ParameterBlocks {
+  double* first = nullptr;
+  std::size_t count = 0;
   std::vector<bool> fixed;
   std::vector<bool> used;  // in the current pass
+
+  [[nodiscard]] double* block(std::size_t i) const { return first + i * Size; }
 
   // Marks the used blocks constant when fixed, gives them the manifold (when any); returns the
   // number of free ones.
   int configure(ceres::Problem& problem, ceres::Manifold* manifold) {
     int free = 0;
-    for (std::size_t i = 0; i < values.size(); ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
       if (!used[i]) {
         continue;
       }
       if (manifold != nullptr) {
-        problem.SetManifold(values[i].data(), manifold);
+        problem.SetManifold(block(i), manifold);
       }
       if (fixed[i]) {
-        problem.SetParameterBlockConstant(values[i].data());
+        problem.SetParameterBlockConstant(block(i));
       } else {
         ++free;
       }
@@ -101,13 +108,21 @@ struct LandmarkBlocks {
   }
 
   void add_to_ordering(ceres::ParameterBlockOrdering& ordering, int group) {
-    for (std::size_t i = 0; i < values.size(); ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
       if (used[i]) {
-        ordering.AddElementToGroup(values[i].data(), group);
+        ordering.AddElementToGroup(block(i), group);
       }
     }
   }
 };
+
+template <std::size_t Size>
+void store(const std::array<double, Size>& values, double* block) {
+  std::copy(values.begin(), values.end(), block);
+}
+void store(const Eigen::Vector3d& values, double* block) {
+  std::copy_n(values.data(), 3, block);
+}
 
 // Owns the parameter blocks across passes; each pass builds its own ceres::Problem over the
 // observations still active (Ceres cannot change a residual's kernel, and rebuilding is cheap
@@ -116,17 +131,26 @@ class BundleSolver {
  public:
   BundleSolver(const BundleProblem& problem, const BundleAdjustmentOptions& options)
       : problem_(problem), options_(options), intrinsics_(problem.camera, problem.bf) {
-    for (const BundleKeyframe& keyframe : problem.keyframes) {
-      poses_.values.push_back(to_parameters(keyframe.T_camera_world));
-      poses_.fixed.push_back(keyframe.fixed);
+    // All blocks in one buffer, points first, then lines, then poses. Ceres eliminates a
+    // group's blocks in address order (ParameterBlockOrdering keeps a std::set<double*>) and
+    // points and lines share the eliminated group; the order of elimination changes the reduced
+    // camera system's sums in their last bits. With a vector per kind, which kind went first
+    // was wherever malloc had put the two vectors, and deterministic runs with lines were not
+    // reproducible; in one buffer the order is the problem's own.
+    parameters_.resize(3 * problem.points.size() + kLineAmbientSize * problem.lines.size() +
+                       kSe3AmbientSize * problem.keyframes.size());
+    double* next = parameters_.data();
+    next = place(points_, problem.points, next);
+    next = place(lines_, problem.lines, next);
+    place(poses_, problem.keyframes, next);
+    for (std::size_t p = 0; p < problem.points.size(); ++p) {
+      store(problem.points[p].position_world, points_.block(p));
     }
-    for (const BundlePoint& point : problem.points) {
-      points_.values.push_back(point.position_world);
-      points_.fixed.push_back(point.fixed);
+    for (std::size_t l = 0; l < problem.lines.size(); ++l) {
+      store(to_parameters(problem.lines[l].line_world), lines_.block(l));
     }
-    for (const BundleLine& line : problem.lines) {
-      lines_.values.push_back(to_parameters(line.line_world));
-      lines_.fixed.push_back(line.fixed);
+    for (std::size_t k = 0; k < problem.keyframes.size(); ++k) {
+      store(to_parameters(problem.keyframes[k].T_camera_world), poses_.block(k));
     }
   }
 
@@ -142,7 +166,7 @@ class BundleSolver {
     problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     ceres::Problem ceres_problem(problem_options);
     Residuals residuals{ceres_problem, {}, {}};
-    poses_.used.assign(poses_.values.size(), false);
+    poses_.used.assign(poses_.count, false);
     add_residuals(
         residuals, problem_.observations, active.points, points_, robust,
         [&](const BundleObservation& observation) {
@@ -197,7 +221,8 @@ class BundleSolver {
     ObservationSet inliers;
     inliers.points = classify(problem_.observations, [&](const BundleObservation& observation) {
       const Eigen::Vector3d point_camera =
-          pose(observation) * points_.values[observation.point_index];
+          pose(observation) *
+          Eigen::Map<const Eigen::Vector3d>(points_.block(observation.point_index));
       const std::optional<double> chi2 =
           reprojection_chi2(intrinsics_, point_camera, observation.measurement);
       return chi2.has_value() && *chi2 <= chi2_threshold(observation.measurement,
@@ -205,34 +230,47 @@ class BundleSolver {
     });
     inliers.lines =
         classify(problem_.line_observations, [&](const BundleLineObservation& observation) {
-          const double chi2 =
-              line_chi2(problem_.camera, pose(observation),
-                        line_from_parameters(lines_.values[observation.line_index].data()),
-                        observation.measurement);
+          const double chi2 = line_chi2(problem_.camera, pose(observation),
+                                        line_from_parameters(lines_.block(observation.line_index)),
+                                        observation.measurement);
           return std::isfinite(chi2) && chi2 <= options_.chi2_line;
         });
     return inliers;
   }
 
   void write_back(BundleProblem& problem) const {
-    for (std::size_t k = 0; k < poses_.values.size(); ++k) {
+    for (std::size_t k = 0; k < poses_.count; ++k) {
       if (!problem.keyframes[k].fixed) {
-        problem.keyframes[k].T_camera_world = se3_from_parameters(poses_.values[k].data());
+        problem.keyframes[k].T_camera_world = se3_from_parameters(poses_.block(k));
       }
     }
-    for (std::size_t p = 0; p < points_.values.size(); ++p) {
+    for (std::size_t p = 0; p < points_.count; ++p) {
       if (!problem.points[p].fixed) {
-        problem.points[p].position_world = points_.values[p];
+        problem.points[p].position_world = Eigen::Map<const Eigen::Vector3d>(points_.block(p));
       }
     }
-    for (std::size_t l = 0; l < lines_.values.size(); ++l) {
+    for (std::size_t l = 0; l < lines_.count; ++l) {
       if (!problem.lines[l].fixed) {
-        problem.lines[l].line_world = line_from_parameters(lines_.values[l].data());
+        problem.lines[l].line_world = line_from_parameters(lines_.block(l));
       }
     }
   }
 
  private:
+  // Gives `blocks` the next blocks of the buffer, one per entry, with the entries' fixed flags;
+  // returns where the following kind starts.
+  template <int Size, typename Entry>
+  static double* place(ParameterBlocks<Size>& blocks, const std::vector<Entry>& entries,
+                       double* first) {
+    blocks.first = first;
+    blocks.count = entries.size();
+    blocks.fixed.clear();
+    for (const Entry& entry : entries) {
+      blocks.fixed.push_back(entry.fixed);
+    }
+    return first + Size * entries.size();
+  }
+
   struct Residuals {
     ceres::Problem& problem;
     std::vector<std::unique_ptr<ceres::CostFunction>> costs;
@@ -241,11 +279,11 @@ class BundleSolver {
 
   // One residual per active observation of one landmark kind, on its keyframe's pose and its
   // landmark; marks the blocks used.
-  template <typename Observation, typename Block, typename MakeCost, typename MakeLoss>
+  template <typename Observation, int Size, typename MakeCost, typename MakeLoss>
   void add_residuals(Residuals& residuals, const std::vector<Observation>& observations,
-                     const std::vector<bool>& active, LandmarkBlocks<Block>& landmarks, bool robust,
+                     const std::vector<bool>& active, ParameterBlocks<Size>& landmarks, bool robust,
                      MakeCost make_cost, MakeLoss make_loss) {
-    landmarks.used.assign(landmarks.values.size(), false);
+    landmarks.used.assign(landmarks.count, false);
     for (std::size_t i = 0; i < observations.size(); ++i) {
       if (!active[i]) {
         continue;
@@ -259,8 +297,8 @@ class BundleSolver {
       }
       const std::size_t landmark = landmark_index(observation);
       residuals.problem.AddResidualBlock(residuals.costs.back().get(), loss,
-                                         poses_.values[observation.keyframe_index].data(),
-                                         landmarks.values[landmark].data());
+                                         poses_.block(observation.keyframe_index),
+                                         landmarks.block(landmark));
       poses_.used[observation.keyframe_index] = true;
       landmarks.used[landmark] = true;
     }
@@ -278,7 +316,7 @@ class BundleSolver {
 
   template <typename Observation>
   [[nodiscard]] SE3 pose(const Observation& observation) const {
-    return se3_from_parameters(poses_.values[observation.keyframe_index].data());
+    return se3_from_parameters(poses_.block(observation.keyframe_index));
   }
 
   void configure_linear_solver(int free_keyframes, int free_landmarks,
@@ -306,9 +344,10 @@ class BundleSolver {
   ProjectionIntrinsics intrinsics_;
   Se3Manifold se3_manifold_;
   OrthonormalLineManifold line_manifold_;
-  LandmarkBlocks<Se3Parameters> poses_;
-  LandmarkBlocks<Eigen::Vector3d> points_;
-  LandmarkBlocks<LineParameters> lines_;
+  std::vector<double> parameters_;  // every block, in elimination order (see the constructor)
+  ParameterBlocks<kSe3AmbientSize> poses_;
+  ParameterBlocks<3> points_;
+  ParameterBlocks<kLineAmbientSize> lines_;
 };
 
 bool stop_requested(const BundleAdjustmentOptions& options) {
