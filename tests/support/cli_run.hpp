@@ -41,8 +41,7 @@ inline CommandResult synth_static_room(const std::filesystem::path& out, int fra
 // A static synthetic room rendered into `out` on the first call and reused after: a test suite
 // whose tests mostly need it, but not all (those on ../shared's real data do not), renders it
 // only when a test that does runs. A failed render fails the calling test.
-inline const std::filesystem::path& static_room(const std::filesystem::path& out, int frames,
-                                                int seed) {
+inline std::filesystem::path static_room(const std::filesystem::path& out, int frames, int seed) {
   if (!std::filesystem::exists(out / "rgb.txt")) {
     const auto result = synth_static_room(out, frames, seed);
     EXPECT_EQ(result.exit_code, 0) << result.output;
