@@ -38,6 +38,10 @@ endif()
 add_subdirectory(src/stillslam)
 add_subdirectory(apps/stillslam)
 
+# Where ../shared, the fixtures and the CLI are, for the tests and the benchmarks.
+if(STILLSLAM_BUILD_TESTS OR STILLSLAM_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
 if(STILLSLAM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,18 +1,17 @@
 # Google Benchmark executables. Add one with
 #   stillslam_add_benchmark(<name> <sources>...)
 # It links the library, gets the project's warnings, and knows where ../shared is
-# (STILLSLAM_SHARED_DIR_DEFAULT, overridable at run time with $STILLSLAM_SHARED_DIR).
+# (stillslam::test::shared_dir() of tests/support/build_paths.hpp: $STILLSLAM_SHARED_DIR, else
+# ../shared beside the checkout).
 # Run with --benchmark_repetitions=10 --benchmark_report_aggregates_only=true for medians.
 function(stillslam_add_benchmark name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE stillslam stillslam_warnings benchmark::benchmark)
-  target_compile_definitions(${name} PRIVATE
-    STILLSLAM_SHARED_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/../shared")
+  target_link_libraries(${name} PRIVATE stillslam stillslam_test_support stillslam_warnings
+                                        benchmark::benchmark)
 endfunction()
 
 stillslam_add_benchmark(feature_bench feature_bench.cpp)
 stillslam_add_benchmark(optimize_bench optimize_bench.cpp)
-target_include_directories(optimize_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 stillslam_add_benchmark(detector_bench detector_bench.cpp)
 stillslam_add_benchmark(line_bench line_bench.cpp)
 stillslam_add_benchmark(dynamics_bench dynamics_bench.cpp)

@@ -5,7 +5,6 @@
 //   detector_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <opencv2/core.hpp>
@@ -14,18 +13,12 @@
 
 #include "stillslam/semantics/object_detector.hpp"
 #include "stillslam/semantics/portrait_segmenter.hpp"
+#include "support/build_paths.hpp"
 
 namespace {
 
-std::filesystem::path shared_dir() {
-  if (const char* env = std::getenv("STILLSLAM_SHARED_DIR"); env != nullptr && *env != '\0') {
-    return env;
-  }
-  return STILLSLAM_SHARED_DIR_DEFAULT;
-}
-
 cv::Mat tum_frame() {
-  return cv::imread((shared_dir() /
+  return cv::imread((stillslam::test::shared_dir() /
                      "data/tum/rgbd_dataset_freiburg3_walking_xyz_1frame/rgb/1341846313.592026.png")
                         .string());
 }
@@ -39,7 +32,7 @@ void detect_frame(benchmark::State& state, const std::string& model, cv::Size in
   }
   stillslam::DetectorSettings settings;
   settings.model = model;
-  settings.models_dir = shared_dir() / "models";
+  settings.models_dir = stillslam::test::shared_dir() / "models";
   settings.input_size = input_size;
   const int previous_threads = cv::getNumThreads();
   if (opencv_threads > 0) {
@@ -65,7 +58,7 @@ void segment_person(benchmark::State& state) {
     state.SkipWithError("shared TUM frame missing");
     return;
   }
-  stillslam::PortraitSegmenter segmenter({.models_dir = shared_dir() / "models"});
+  stillslam::PortraitSegmenter segmenter({.models_dir = stillslam::test::shared_dir() / "models"});
   const cv::Rect box(462, 2, 177, 470);
   (void)segmenter.segment(frame, box);  // first call allocates the network's buffers
   for (auto _ : state) {

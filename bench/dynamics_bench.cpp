@@ -35,6 +35,7 @@
 #include "stillslam/system/tracker_factory.hpp"
 #include "stillslam/tracking/frame_builder.hpp"
 #include "stillslam/util/stopwatch.hpp"
+#include "support/build_paths.hpp"
 
 namespace {
 
@@ -45,13 +46,6 @@ constexpr std::size_t kFrames = 30;       // one second of the sequence
 // How far behind the detector is in the carried-path benchmark: 3 frames (100 ms), what a
 // loaded 2-core machine shows; the detections before those give the people's own motion.
 constexpr std::size_t kCarriedAge = 3;
-
-std::filesystem::path shared_dir() {
-  if (const char* env = std::getenv("STILLSLAM_SHARED_DIR"); env != nullptr && *env != '\0') {
-    return env;
-  }
-  return STILLSLAM_SHARED_DIR_DEFAULT;
-}
 
 // Replays the boxes the real detector found on each frame, looked up by the frame's pixels.
 class ReplayedDetector final : public ObjectDetector {
@@ -99,13 +93,13 @@ struct Fixture {
 };
 
 void prepare(Fixture& fixture) {
-  const auto root = shared_dir() / "data/bonn_crowd_f000-399";
+  const auto root = stillslam::test::shared_dir() / "data/bonn_crowd_f000-399";
   if (!std::filesystem::exists(root)) {
     fixture.problem = root.string() + " is absent (../shared): nothing to time";
     return;
   }
   fixture.settings = load_settings(root / "orbslam_settings.yaml").settings;
-  fixture.settings.detector.models_dir = shared_dir() / "models";
+  fixture.settings.detector.models_dir = stillslam::test::shared_dir() / "models";
   fixture.rig = make_camera_rig(fixture.settings, SensorKind::rgbd);
   fixture.builder = std::make_unique<FrameBuilder>(fixture.rig, fixture.settings.orb);
   const RgbdDataset dataset = RgbdDataset::open_tum(root);

@@ -5,7 +5,6 @@
 // --benchmark_repetitions=10 --benchmark_report_aggregates_only=true for medians.
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,16 +13,14 @@
 #include "stillslam/enhance/motion_blur_kernel.hpp"
 #include "stillslam/enhance/motion_deblur.hpp"
 #include "stillslam/enhance/wiener_deconvolution.hpp"
+#include "support/build_paths.hpp"
 
 namespace {
 
 using namespace stillslam;
 
 std::filesystem::path frame_file() {
-  const char* env = std::getenv("STILLSLAM_SHARED_DIR");
-  const std::filesystem::path shared =
-      env != nullptr && *env != '\0' ? env : STILLSLAM_SHARED_DIR_DEFAULT;
-  return shared / "data/bonn_crowd_f000-399/rgb/1548339819.87426.jpg";
+  return stillslam::test::shared_dir() / "data/bonn_crowd_f000-399/rgb/1548339819.87426.jpg";
 }
 
 cv::Mat bench_frame(benchmark::State& state) {

@@ -15,15 +15,9 @@
 
 #include "stillslam/features/orb_extractor.hpp"
 #include "stillslam/features/orb_matcher.hpp"
+#include "support/build_paths.hpp"
 
 namespace {
-
-std::filesystem::path shared_dir() {
-  if (const char* env = std::getenv("STILLSLAM_SHARED_DIR"); env != nullptr && *env != '\0') {
-    return env;
-  }
-  return STILLSLAM_SHARED_DIR_DEFAULT;
-}
 
 cv::Mat synthetic_frame() {
   cv::Mat noise(480, 640, CV_8UC1);
@@ -37,7 +31,8 @@ cv::Mat synthetic_frame() {
 
 // Read by each benchmark before its timed loop.
 cv::Mat bench_frame() {
-  const auto file = shared_dir() / "data/7scenes_redkitchen_f000-599/rgb/frame-000000.color.jpg";
+  const auto file =
+      stillslam::test::shared_dir() / "data/7scenes_redkitchen_f000-599/rgb/frame-000000.color.jpg";
   cv::Mat grey = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
   if (grey.empty()) {
     std::cerr << "feature_bench: " << file.string()

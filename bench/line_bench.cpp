@@ -23,16 +23,14 @@
 #include "stillslam/settings/settings.hpp"
 #include "stillslam/solve/line_triangulation.hpp"
 #include "stillslam/system/run_dataset.hpp"
+#include "support/build_paths.hpp"
 
 namespace {
 
 using stillslam::LineDetectorKind;
 
 std::filesystem::path sequence_dir() {
-  const char* env = std::getenv("STILLSLAM_SHARED_DIR");
-  const std::filesystem::path shared =
-      env != nullptr && *env != '\0' ? std::filesystem::path(env) : STILLSLAM_SHARED_DIR_DEFAULT;
-  return shared / "data/bonn_crowd_f000-399";
+  return stillslam::test::shared_dir() / "data/bonn_crowd_f000-399";
 }
 
 struct BenchSequence {

@@ -1,13 +1,5 @@
 include(GoogleTest)
 
-# Test support: where ../shared is (tests that need it skip with a clear message when absent).
-add_library(stillslam_test_support INTERFACE)
-target_include_directories(stillslam_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(stillslam_test_support INTERFACE
-  STILLSLAM_SHARED_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/../shared"
-  STILLSLAM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  STILLSLAM_CLI_PATH="$<TARGET_FILE:stillslam_cli>")
-
 # stillslam_add_test(NAME LABEL SOURCES... [THREADS GTEST_FILTER]): one GoogleTest executable per
 # pipeline stage. LABEL is "unit" (fast, run under the sanitizers) or "integration" (whole-system
 # runs). THREADS names (a gtest filter) the tests in it that exercise our threads: the

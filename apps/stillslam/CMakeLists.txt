@@ -7,6 +7,3 @@ if(STILLSLAM_SANITIZE_THREAD)
   set_target_properties(stillslam_cli PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
 target_link_libraries(stillslam_cli PRIVATE stillslam stillslam_warnings CLI11::CLI11)
-# The vocabulary trained by `stillslam vocab train` and committed with the sources.
-target_compile_definitions(stillslam_cli PRIVATE
-  STILLSLAM_DEFAULT_VOCABULARY="${PROJECT_SOURCE_DIR}/vocabulary/stillslam_orb_k10_l5.voc")

@@ -12,6 +12,7 @@
 #include "stillslam/dense/dense_map_builder.hpp"
 #include "stillslam/report/frame_thumbnails.hpp"
 #include "stillslam/settings/settings.hpp"
+#include "stillslam/system.hpp"
 #include "stillslam/system/progress_display.hpp"
 #include "stillslam/system/run_dataset.hpp"
 #include "stillslam/system/run_outputs.hpp"
@@ -81,7 +82,7 @@ void execute(const RunArguments& args) {
   prepare_output_folder(args.out);
 
   auto tracker = make_tracker(settings, args.deterministic,
-                              resolve_vocabulary_file(settings, STILLSLAM_DEFAULT_VOCABULARY),
+                              resolve_vocabulary_file(settings, System::shipped_vocabulary()),
                               sensor, args.map);
   RunOptions options;
   options.first_frame = args.first_frame;

@@ -12,6 +12,7 @@
 #include "stillslam/io/trajectory_io.hpp"
 #include "stillslam/persistence/map_file.hpp"
 #include "stillslam/settings/settings.hpp"
+#include "stillslam/system.hpp"
 #include "stillslam/system/tracker_factory.hpp"
 #include "stillslam/util/byte_io.hpp"
 #include "support/cli_run.hpp"
@@ -88,8 +89,7 @@ TEST_F(MapPersistence, LocalizationTracksTheRestInTheFirstRunsFrame) {
 TEST_F(MapPersistence, SavedMapDecodesAndEncodesToTheSameBytes) {
   const Settings settings = load_settings(room() / "orbslam_settings.yaml").settings;
   const auto rig = make_camera_rig(settings, SensorKind::rgbd);
-  const Vocabulary vocabulary = Vocabulary::load(fs::path(STILLSLAM_TESTS_DIR) / ".." /
-                                                 "vocabulary" / "stillslam_orb_k10_l5.voc");
+  const Vocabulary vocabulary = Vocabulary::load(System::shipped_vocabulary());
   const MapIdentity identity = map_identity(*rig, vocabulary);
   const std::string bytes = read_file_bytes(map_file(), "map file");
   DecodedMap decoded = load_map_file(map_file(), identity, rig, vocabulary);

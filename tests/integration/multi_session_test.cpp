@@ -19,6 +19,7 @@
 #include "stillslam/io/trajectory_io.hpp"
 #include "stillslam/persistence/map_file.hpp"
 #include "stillslam/settings/settings.hpp"
+#include "stillslam/system.hpp"
 #include "stillslam/system/tracker_factory.hpp"
 #include "stillslam/util/byte_io.hpp"
 #include "support/cli_run.hpp"
@@ -79,8 +80,7 @@ struct DecodedFile {
 DecodedFile decode(const fs::path& dataset, const fs::path& file) {
   const Settings settings = load_settings(dataset / "orbslam_settings.yaml").settings;
   const auto rig = make_camera_rig(settings, SensorKind::rgbd);
-  static const Vocabulary vocabulary = Vocabulary::load(fs::path(STILLSLAM_TESTS_DIR) / ".." /
-                                                        "vocabulary" / "stillslam_orb_k10_l5.voc");
+  static const Vocabulary vocabulary = Vocabulary::load(System::shipped_vocabulary());
   const MapIdentity identity = map_identity(*rig, vocabulary);
   return {read_file_bytes(file, "map file"), load_map_file(file, identity, rig, vocabulary),
           identity};

@@ -3,4 +3,3 @@ stillslam_add_test(io_tests unit tum_file_list_test.cpp rgbd_dataset_test.cpp
                    frame_prefetcher_test.cpp euroc_dataset_test.cpp ground_truth_masks_test.cpp
                    download_datasets_script_test.cpp
                    THREADS "*FramePrefetcher*")
-target_compile_definitions(io_tests PRIVATE STILLSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

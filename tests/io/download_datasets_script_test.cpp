@@ -12,6 +12,7 @@
 #include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/semantics/sha256.hpp"
 #include "stillslam/settings/settings.hpp"
+#include "stillslam/util/source_tree.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -19,7 +20,7 @@ namespace stillslam {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kScript = std::string(STILLSLAM_SOURCE_DIR) + "/scripts/download_datasets.sh";
+const std::string kScript = (source_tree_dir() / "scripts" / "download_datasets.sh").string();
 
 void write_text(const fs::path& file, const std::string& text) {
   fs::create_directories(file.parent_path());

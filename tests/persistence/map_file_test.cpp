@@ -11,6 +11,7 @@
 #include "stillslam/persistence/map_file_format.hpp"
 #include "stillslam/util/byte_io.hpp"
 #include "stillslam/util/error.hpp"
+#include "stillslam/util/source_tree.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stillslam {
@@ -216,8 +217,7 @@ TEST_F(MapFile, FilesAreWrittenAndReadWhole) {
 // fuzzer's camera and vocabulary; it must stay a valid file of the current format.
 // STILLSLAM_WRITE_FUZZ_SEED=1 rewrites it after a format change.
 TEST_F(MapFile, FuzzSeedIsTheSyntheticMapInTheCurrentFormat) {
-  const std::filesystem::path corpus =
-      std::filesystem::path(STILLSLAM_TESTS_DIR) / ".." / "fuzz" / "corpus";
+  const std::filesystem::path corpus = source_tree_dir() / "fuzz" / "corpus";
   const Vocabulary fuzz_vocabulary = Vocabulary::load(corpus / "vocabulary" / "k3_l2.bin");
   const MapIdentity fuzz_identity = map_identity(*rig_, fuzz_vocabulary);
   const auto seed = corpus / "map_file" / "synthetic.map";

@@ -15,5 +15,3 @@ stillslam_add_test(semantics_tests unit
   sha256_test.cpp
   support_plane_test.cpp
   THREADS "ThreadedDetection.*")
-# The manifest and the download script live at the repository root.
-target_compile_definitions(semantics_tests PRIVATE STILLSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,13 +7,14 @@
 #include <string>
 
 #include "stillslam/semantics/sha256.hpp"
+#include "stillslam/util/source_tree.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stillslam {
 namespace {
 
-const std::string kScript = std::string(STILLSLAM_SOURCE_DIR) + "/scripts/download_models.sh";
+const std::string kScript = (source_tree_dir() / "scripts" / "download_models.sh").string();
 
 class DownloadScript : public ::testing::Test {
  protected:

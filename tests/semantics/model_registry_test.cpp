@@ -11,6 +11,7 @@
 #include "stillslam/semantics/object_detector.hpp"
 #include "stillslam/semantics/sha256.hpp"
 #include "stillslam/util/error.hpp"
+#include "stillslam/util/source_tree.hpp"
 #include "support/shared_data.hpp"
 #include "support/temp_dir.hpp"
 
@@ -18,8 +19,7 @@ namespace stillslam {
 namespace {
 
 nlohmann::json read_manifest() {
-  const std::filesystem::path path =
-      std::filesystem::path(STILLSLAM_SOURCE_DIR) / "models" / "manifest.json";
+  const std::filesystem::path path = source_tree_dir() / "models" / "manifest.json";
   std::ifstream stream(path);
   EXPECT_TRUE(stream.good()) << path;
   return nlohmann::json::parse(stream);

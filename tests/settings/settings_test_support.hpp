@@ -6,12 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include "support/build_paths.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stillslam::test {
 
 inline std::filesystem::path settings_fixture(const std::string& name) {
-  return std::filesystem::path(STILLSLAM_SETTINGS_FIXTURES) / name;
+  return tests_dir() / "settings" / "fixtures" / name;
 }
 
 // A complete, valid ORB-SLAM2-style RGB-D settings file; tests edit one line of it.

@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "stillslam/semantics/detection.hpp"
+#include "support/build_paths.hpp"
 
 namespace stillslam::test {
 
@@ -64,8 +65,8 @@ inline cv::Mat sprite_mask(const std::filesystem::path& sprites, const std::stri
 inline cv::Mat reference_mask(const std::filesystem::path& sprites, const std::string& name,
                               cv::Size frame_size) {
   if (name == "wxyz_p0") {
-    const std::filesystem::path fixture = std::filesystem::path(STILLSLAM_TESTS_DIR) /
-                                          "semantics/fixtures/walking_xyz_seated_man_mask.png";
+    const std::filesystem::path fixture =
+        tests_dir() / "semantics/fixtures/walking_xyz_seated_man_mask.png";
     cv::Mat mask = cv::imread(fixture.string(), cv::IMREAD_GRAYSCALE);
     if (mask.size() != frame_size) {
       ADD_FAILURE() << fixture << ": missing or not " << frame_size;

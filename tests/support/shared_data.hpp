@@ -12,15 +12,9 @@
 
 #include <gtest/gtest.h>
 
-namespace stillslam::test {
+#include "support/build_paths.hpp"
 
-// $STILLSLAM_SHARED_DIR, else ../shared beside the project root.
-inline std::filesystem::path shared_dir() {
-  if (const char* env = std::getenv("STILLSLAM_SHARED_DIR"); env != nullptr && *env != '\0') {
-    return env;
-  }
-  return STILLSLAM_SHARED_DIR_DEFAULT;
-}
+namespace stillslam::test {
 
 inline std::optional<std::filesystem::path> shared_path(const std::string& relative) {
   const auto path = shared_dir() / relative;
@@ -28,10 +22,6 @@ inline std::optional<std::filesystem::path> shared_path(const std::string& relat
     return path;
   }
   return std::nullopt;
-}
-
-inline std::filesystem::path cli_path() {
-  return STILLSLAM_CLI_PATH;
 }
 
 // When $STILLSLAM_SHARED_SKIPS_FILE names a file, appends "EXECUTABLE<TAB>SUITE<TAB>TEST" to it for

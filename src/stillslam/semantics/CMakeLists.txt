@@ -18,7 +18,3 @@ target_sources(stillslam PRIVATE
   sha256.cpp
   support_plane.cpp
   depth_segments.cpp)
-# default_models_dir() looks for models relative to the repository the binary was built from.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/model_registry.cpp
-  TARGET_DIRECTORY stillslam PROPERTIES
-  COMPILE_DEFINITIONS "STILLSLAM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

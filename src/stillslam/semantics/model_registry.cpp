@@ -6,10 +6,7 @@
 
 #include "stillslam/semantics/sha256.hpp"
 #include "stillslam/util/error.hpp"
-
-#ifndef STILLSLAM_SOURCE_DIR
-#error "STILLSLAM_SOURCE_DIR must name the repository root (set in semantics/CMakeLists.txt)"
-#endif
+#include "stillslam/util/source_tree.hpp"
 
 namespace stillslam {
 namespace {
@@ -217,7 +214,7 @@ std::filesystem::path default_models_dir() {
   if (const char* env = std::getenv("STILLSLAM_MODELS_DIR"); env != nullptr && *env != '\0') {
     return env;
   }
-  const std::filesystem::path source(STILLSLAM_SOURCE_DIR);
+  const std::filesystem::path source = source_tree_dir();
   const std::array<std::filesystem::path, 2> candidates{source / "models" / "cache",
                                                         source / ".." / "shared" / "models"};
   for (const auto& candidate : candidates) {

@@ -13,6 +13,7 @@
 #include "stillslam/settings/settings.hpp"
 #include "stillslam/system/tracker_factory.hpp"
 #include "stillslam/util/error.hpp"
+#include "stillslam/util/source_tree.hpp"
 
 namespace stillslam {
 namespace {
@@ -166,7 +167,7 @@ std::map<std::string, double> System::counters() const {
 }
 
 std::filesystem::path System::shipped_vocabulary() {
-  return STILLSLAM_DEFAULT_VOCABULARY;
+  return source_tree_dir() / "vocabulary" / "stillslam_orb_k10_l5.voc";
 }
 
 }  // namespace stillslam
