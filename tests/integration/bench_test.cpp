@@ -18,8 +18,7 @@ namespace fs = std::filesystem;
 TEST(BenchCommand, ReproducesWhatRunGivesAndCollectsTheTables) {
   const TempDir dir;
   const auto room = dir / "room";
-  const auto synth = run_command(cli() + " synth --quiet --scenario static --frames 40 --seed 3 " +
-                                 "--out " + quoted(room.string()));
+  const auto synth = render_synthetic("--scenario static --frames 40 --seed 3", room);
   ASSERT_EQ(synth.exit_code, 0) << synth.output;
   // Nothing moves in the synthetic room: no detector (and so no model files) needed.
   const auto direct =

@@ -43,10 +43,7 @@ TEST(DenseMapRun, WritesTheMapBesideAnUnchangedTrajectory) {
 TEST(DenseMapRun, AStereoSequenceIsRefusedNamingTheProblem) {
   const TempDir dir;
   const auto pair = dir / "pair";
-  const auto synth = run_command(cli() +
-                                 " synth --quiet --layout euroc --scenario static "
-                                 "--frames 5 --out " +
-                                 quoted(pair.string()));
+  const auto synth = render_synthetic("--layout euroc --scenario static --frames 5", pair);
   ASSERT_EQ(synth.exit_code, 0) << synth.output;
   const auto run = run_without_detector(pair, dir / "out", "--dense-map");
   EXPECT_NE(run.exit_code, 0);

@@ -33,9 +33,8 @@ class Faults : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = std::make_unique<TempDir>();
     for (const auto& [name, frames] : {std::pair{"room", 150}, std::pair{"small", 20}}) {
-      const auto made = run_command(cli() + " synth --quiet --scenario static --frames " +
-                                    std::to_string(frames) + " --seed 7 --out " +
-                                    quoted((*dir_ / name).string()));
+      const auto made = render_synthetic(
+          "--scenario static --frames " + std::to_string(frames) + " --seed 7", *dir_ / name);
       ASSERT_EQ(made.exit_code, 0) << made.output;
     }
   }

@@ -32,8 +32,7 @@ class MonocularSequences : public ::testing::Test {
     const auto room = synth_static_room(path("room"), kFrames, 3);
     ASSERT_EQ(room.exit_code, 0) << room.output;
     const auto euroc =
-        run_command(cli() + " synth --quiet --layout euroc --scenario static --frames 40 " +
-                    "--seed 3 --out " + quoted(path("euroc").string()));
+        render_synthetic("--layout euroc --scenario static --frames 40 --seed 3", path("euroc"));
     ASSERT_EQ(euroc.exit_code, 0) << euroc.output;
   }
   static void TearDownTestSuite() { dir_.reset(); }
@@ -95,10 +94,8 @@ TEST_F(MonocularSequences, DeterministicMonoRunsReproduceBitForBit) {
 // corrected in SE(3), before monocular loops were similarities).
 TEST(MonocularLoop, RevisitedStartClosesASim3LoopAndLowersTheAte) {
   const TempDir dir;
-  const auto made = run_command(cli() +
-                                " synth --quiet --scenario loop --frames 360 --loop-revisit 0.5 "
-                                "--seed 3 --out " +
-                                quoted((dir / "loop").string()));
+  const auto made =
+      render_synthetic("--scenario loop --frames 360 --loop-revisit 0.5 --seed 3", dir / "loop");
   ASSERT_EQ(made.exit_code, 0) << made.output;
   const auto closing = run_without_detector(dir / "loop", dir / "on", "--mode mono");
   ASSERT_EQ(closing.exit_code, 0) << closing.output;

@@ -38,9 +38,9 @@ class MultiSession : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::make_unique<TempDir>();
-    const auto made =
-        run_command(cli() + " synth --quiet --scenario loop --frames " + std::to_string(kFrames) +
-                    " --loop-revisit 0.5 --seed 3 --out " + quoted(room().string()));
+    const auto made = render_synthetic(
+        "--scenario loop --frames " + std::to_string(kFrames) + " --loop-revisit 0.5 --seed 3",
+        room());
     ASSERT_EQ(made.exit_code, 0) << made.output;
     const auto first = run_without_detector(room(), path("first"),
                                             "--max-frames " + std::to_string(kFirstSessionFrames) +

@@ -26,10 +26,8 @@ TEST(ReportInBrowser, OpensFromFileWithItsMapAndThumbnails) {
     GTEST_SKIP() << "Debian's libjs-three is missing: the report has no 3-D view to test";
   }
   const test::TempDir dir;
-  const auto made = test::run_command(
-      test::cli() +
-      " synth --quiet --scenario dynamic --frames 120 --width 320 --height 240 --seed 5 --out " +
-      test::quoted((dir / "room").string()));
+  const auto made = test::render_synthetic(
+      "--scenario dynamic --frames 120 --width 320 --height 240 --seed 5", dir / "room");
   ASSERT_EQ(made.exit_code, 0) << made.output;
   const auto ran = test::run_without_detector(dir / "room", dir / "run");
   ASSERT_EQ(ran.exit_code, 0) << ran.output;

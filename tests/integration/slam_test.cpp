@@ -140,10 +140,8 @@ TEST_F(SlamSequences, RelocalisesAfterThirtyBlackFrames) {
 // must lower the ATE of the same run with loop closing off.
 TEST_F(SlamSequences, RevisitedStartClosesALoopAndLowersTheAte) {
   const auto dataset = path("loop");
-  const auto made = run_command(cli() +
-                                " synth --quiet --scenario loop --frames 360 --loop-revisit 0.5 "
-                                "--seed 3 --out " +
-                                quoted(dataset.string()));
+  const auto made =
+      render_synthetic("--scenario loop --frames 360 --loop-revisit 0.5 --seed 3", dataset);
   ASSERT_EQ(made.exit_code, 0) << made.output;
   const auto closing = run(dataset, "loop-on", kNoDetector);
   const auto open = run(dataset, "loop-off", std::string(kNoDetector) + " --set Loop.enabled=0");

@@ -29,14 +29,13 @@ class StereoSequences : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = std::make_unique<TempDir>();
     for (const char* scenario : {"static", "dynamic"}) {
-      const auto result = run_command(cli() + " synth --quiet --layout euroc --scenario " +
-                                      scenario + " --frames " + std::to_string(kFrames) +
-                                      " --seed 3 --out " + quoted((*dir_ / scenario).string()));
+      const auto result = render_synthetic(std::string("--layout euroc --scenario ") + scenario +
+                                               " --frames " + std::to_string(kFrames) + " --seed 3",
+                                           *dir_ / scenario);
       ASSERT_EQ(result.exit_code, 0) << result.output;
     }
     const auto small =
-        run_command(cli() + " synth --quiet --layout euroc --scenario static " +
-                    "--frames 10 --seed 3 --out " + quoted((*dir_ / "small").string()));
+        render_synthetic("--layout euroc --scenario static --frames 10 --seed 3", *dir_ / "small");
     ASSERT_EQ(small.exit_code, 0) << small.output;
   }
   static void TearDownTestSuite() { dir_.reset(); }

@@ -48,11 +48,8 @@ class ViewerInBrowser : public ::testing::Test {
       return;
     }
     dir_ = new test::TempDir();
-    const auto made =
-        test::run_command(test::cli() +
-                          " synth --quiet --scenario dynamic --frames 300 --width 320 --height 240 "
-                          "--seed 3 --out " +
-                          test::quoted((*dir_ / "room").string()));
+    const auto made = test::render_synthetic(
+        "--scenario dynamic --frames 300 --width 320 --height 240 --seed 3", *dir_ / "room");
     ASSERT_EQ(made.exit_code, 0) << made.output;
   }
   static void TearDownTestSuite() {
