@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages stillslam builds and runs with (root or sudo).
+# Installs the Debian 12 packages stillslam builds and runs with (root or sudo). curl is for
+# download_models.sh and download_datasets.sh: a minimal Debian 12 has neither curl nor wget, and
+# without one the demo could never fetch the detector models.
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build ccache pkg-config git
+  build-essential cmake ninja-build ccache pkg-config git curl ca-certificates
   libopencv-dev libopencv-contrib-dev
   libeigen3-dev libceres-dev
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
