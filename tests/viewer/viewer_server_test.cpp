@@ -79,6 +79,16 @@ class ViewerServerTest : public ::testing::Test {
     return connection.receive();
   }
 
+  // The status line and headers of the answer to `request`. The server answers a malformed
+  // request at once but keeps the connection until its 5-s read timeout, so reading to the close
+  // would wait that long for every refusal.
+  [[nodiscard]] std::string raw_head(const std::string& request) const {
+    test::RawConnection connection(server_->port());
+    EXPECT_TRUE(connection.connected());
+    connection.send(request);
+    return connection.receive("\r\n\r\n");
+  }
+
   SnapshotBoard board_;
   ViewerSettings settings_;
   std::unique_ptr<LiveContent> content_;
@@ -190,22 +200,22 @@ TEST_F(ViewerServerTest, IsReadOnly) {
 }
 
 TEST_F(ViewerServerTest, RefusesOversizedAndMalformedRequests) {
-  const std::string long_uri =
-      raw("GET /" + std::string(20000, 'a') + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+  const std::string long_uri = raw_head("GET /" + std::string(20000, 'a') +
+                                        " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
   EXPECT_EQ(test::status_of(long_uri), 414);
   const std::string long_header =
-      raw("GET / HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(20000, 'b') +
-          "\r\nConnection: close\r\n\r\n");
+      raw_head("GET / HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(20000, 'b') +
+               "\r\nConnection: close\r\n\r\n");
   EXPECT_NE(test::status_of(long_header), 200);
   for (const std::string& garbage :
        {std::string("\x16\x03\x01\x02\x00\x01\x00\x01\xfc\x03\x03", 11),
         std::string("HELLO\r\n\r\n"), std::string("GET\r\n\r\n"),
         std::string("GET / HTTP/9.9\r\n\r\n")}) {
-    EXPECT_NE(test::status_of(raw(garbage)), 200) << garbage;
+    EXPECT_NE(test::status_of(raw_head(garbage)), 200) << garbage;
   }
   // A header line without a colon is skipped by httplib's parser: the request is served.
-  EXPECT_EQ(test::status_of(raw("GET /api/info HTTP/1.1\r\nHost x no colon\r\n"
-                                "Connection: close\r\n\r\n")),
+  EXPECT_EQ(test::status_of(raw_head("GET /api/info HTTP/1.1\r\nHost x no colon\r\n"
+                                     "Connection: close\r\n\r\n")),
             200);
   auto http = client();
   for (const char* bad : {"abc", "-1", "1e3", "99999999999999999999999", ""}) {
