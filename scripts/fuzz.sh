@@ -10,8 +10,9 @@
 # interesting is kept in build-fuzz/corpus/<target>/, so later runs start from where this one
 # stopped.
 #
-# clang and libFuzzer come from Debian (clang, libfuzzer-14-dev); they are installed here (root or
-# sudo) rather than by install_dependencies.sh, so the normal build never needs clang.
+# clang, libFuzzer and the sanitizer runtimes come from Debian (clang, libfuzzer-14-dev,
+# libclang-rt-14-dev); they are installed here (root or sudo) rather than by
+# install_dependencies.sh, so the normal build never needs clang.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-600}"
@@ -25,17 +26,24 @@ shared="$root/../shared"
 targets=(settings overrides tum_list rgbd_dataset trajectory euroc_camera euroc_csv vocabulary
   ground_truth_masks bench_files map_file)
 
+# clang prints the bare name back when it has no such file. The sanitizer runtimes are in
+# libclang-rt-14-dev, which clang only recommends: installing without recommends (as a minimal
+# Debian 12 machine does below) leaves them out, and the link fails.
+have_runtime() {
+  clang++ -print-file-name="$1" 2>/dev/null | grep -q /
+}
 have_libfuzzer() {
-  command -v clang++ >/dev/null 2>&1 &&
-    clang++ -print-file-name=libclang_rt.fuzzer-x86_64.a 2>/dev/null | grep -q /
+  command -v clang++ >/dev/null 2>&1 && have_runtime libclang_rt.fuzzer-x86_64.a &&
+    have_runtime libclang_rt.asan-x86_64.a && have_runtime libclang_rt.ubsan_standalone-x86_64.a
 }
 if ! have_libfuzzer; then
   sudo=()
   ((EUID == 0)) || sudo=(sudo)
-  echo "fuzz.sh: installing clang and libFuzzer (Debian packages clang, libfuzzer-14-dev)"
+  echo "fuzz.sh: installing clang, libFuzzer and the sanitizer runtimes" \
+    "(Debian packages clang, libfuzzer-14-dev, libclang-rt-14-dev)"
   "${sudo[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
-    clang libfuzzer-14-dev
+    clang libfuzzer-14-dev libclang-rt-14-dev
 fi
 
 generator=()
