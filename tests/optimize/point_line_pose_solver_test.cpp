@@ -36,6 +36,19 @@ LineSegment3d random_segment(std::mt19937& rng) {
   return test::random_segment(rng);
 }
 
+// `count` random segments seen from `T_camera_world` with `noise_px` of noise, none of them wrong.
+std::vector<LineObservation> observed_lines(const PinholeCamera& camera, const SE3& T_camera_world,
+                                            std::size_t count, double noise_px, std::mt19937& rng) {
+  std::vector<LineObservation> lines;
+  while (lines.size() < count) {
+    if (auto observation =
+            observe_line(camera, T_camera_world, random_segment(rng), noise_px, rng)) {
+      lines.push_back(*observation);
+    }
+  }
+  return lines;
+}
+
 // A wrong match: the observed segment moved `shift` pixels sideways.
 void move_sideways(LineObservation& observation, double shift) {
   LineMeasurement& measurement = observation.measurement;
@@ -139,12 +152,7 @@ TEST(PointLinePose, PointsAndLinesTogetherBeatTheInitialGuess) {
       points.push_back({point, *measurement, false});
     }
   }
-  std::vector<LineObservation> lines;
-  while (lines.size() < 15) {
-    if (auto observation = observe_line(camera, truth, random_segment(rng), 1.0, rng)) {
-      lines.push_back(*observation);
-    }
-  }
+  std::vector<LineObservation> lines = observed_lines(camera, truth, 15, 1.0, rng);
   const SE3 initial = test::perturb(truth, 0.03, 0.02, rng);
   const PointLinePoseResult result =
       optimize_pose_points_lines(initial, camera, test::kSyntheticBf, points, lines, {0.5, 0.5});
@@ -169,12 +177,7 @@ TEST(PointLinePose, HandWrittenSolveReachesTheMinimumCeresFinds) {
       points.push_back({point, *measurement, false});
     }
   }
-  std::vector<LineObservation> lines;
-  while (lines.size() < 20) {
-    if (auto observation = observe_line(camera, truth, random_segment(rng), 1.0, rng)) {
-      lines.push_back(*observation);
-    }
-  }
+  std::vector<LineObservation> lines = observed_lines(camera, truth, 20, 1.0, rng);
   const PointLineWeights weights{0.7, 0.4};
   const SE3 initial = test::perturb(truth, 0.03, 0.02, rng);
 
