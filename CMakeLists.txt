@@ -23,10 +23,15 @@ option(STILLSLAM_SANITIZE_THREAD
   "Build with ThreadSanitizer: the library, the CLI and only the tests that exercise threads" OFF)
 option(STILLSLAM_BUILD_TESTS "Build the test suite" ON)
 option(STILLSLAM_BUILD_BENCH "Build the benchmarks" ON)
+# Which labels' test executables are built: the sanitizer build runs only the unit tests and the
+# test command's release build only the integration tests, so neither compiles the other's.
+set(STILLSLAM_TEST_LABELS "unit;integration" CACHE STRING
+  "Build the test executables of these ctest labels (unit, integration)")
 option(STILLSLAM_FUZZ "Build only the libFuzzer targets of the input parsers (clang; fuzz/)" OFF)
 
 include(cmake/StillslamWarnings.cmake)
 include(cmake/StillslamDependencies.cmake)
+include(cmake/StillslamUnityBuild.cmake)
 
 # The fuzz flavour builds the parsers' sources and the fuzz targets, nothing else: the whole
 # library under clang with three sanitizers would take most of an hour on 2 cores.

@@ -12,7 +12,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_dependencies.sh"
-"$root/scripts/build.sh" release
+# The CLI is all the demo needs; scripts/test.sh builds the tests (reusing these compilations).
+"$root/scripts/build.sh" release stillslam_cli
 
 out="${1:-$root/out/demo}"
 mkdir -p "$out"

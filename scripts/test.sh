@@ -37,7 +37,7 @@ fresh_then_shared() {
 # A short pass of every parser's fuzzer (scripts/fuzz.sh SECONDS runs a longer one).
 "$root/scripts/fuzz.sh" 90
 
-"$root/scripts/build.sh" release
+STILLSLAM_TEST_LABELS=integration "$root/scripts/build.sh" release
 fresh_then_shared "$root/build" -L integration
 
 # ThreadSanitizer: only the library and the `threads`-labelled tests are built (build-tsan/); the

@@ -8,8 +8,13 @@ include(GoogleTest)
 # WHOLE_SUITES (last) names suites that are one ctest entry each instead of one per test: ctest
 # runs every entry in a process of its own, and these suites render synthetic frames in
 # SetUpTestSuite, which then happens once for the suite rather than once per test.
+#
+# An executable whose label is not in STILLSLAM_TEST_LABELS is not built at all.
 function(stillslam_add_test name label)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "THREADS" "WHOLE_SUITES")
+  if(NOT STILLSLAM_SANITIZE_THREAD AND NOT label IN_LIST STILLSLAM_TEST_LABELS)
+    return()
+  endif()
   set(exclude "")
   if(STILLSLAM_SANITIZE_THREAD AND NOT arg_THREADS)
     set(exclude EXCLUDE_FROM_ALL)
@@ -22,6 +27,7 @@ function(stillslam_add_test name label)
   endif()
   target_link_libraries(${name} PRIVATE stillslam stillslam_test_support stillslam_warnings
                                         GTest::gtest GTest::gmock ${test_main})
+  stillslam_unity_build(${name} ${PROJECT_SOURCE_DIR}/tests)
   if(NOT STILLSLAM_SANITIZE_THREAD)
     set(whole_suites "")
     foreach(suite IN LISTS arg_WHOLE_SUITES)
@@ -46,6 +52,6 @@ foreach(stage util geometry camera settings io eval synth odometry features sema
 endforeach()
 # Whole-system runs of the CLI: far too slow under ThreadSanitizer (system/ and the stages' thread
 # tests cover the same threads there).
-if(NOT STILLSLAM_SANITIZE_THREAD)
+if(NOT STILLSLAM_SANITIZE_THREAD AND "integration" IN_LIST STILLSLAM_TEST_LABELS)
   add_subdirectory(integration)
 endif()

@@ -11,3 +11,5 @@ target_link_libraries(stillslam
 foreach(stage util geometry camera settings io eval synth odometry enhance features semantics dynamics loop map persistence matching tracking mapping solve optimize system report benchmark dense viewer)
   add_subdirectory(${stage})
 endforeach()
+
+stillslam_unity_build(stillslam ${PROJECT_SOURCE_DIR}/src)

@@ -12,14 +12,14 @@
 namespace stillslam {
 namespace {
 
-constexpr int kWidth = 160;
-constexpr int kHeight = 120;
-constexpr double kWall = 3.0;  // m, the plane z = 3 in the world
+constexpr int kCheckWidth = 160;
+constexpr int kCheckHeight = 120;
+constexpr double kWallDepth = 3.0;  // m, the plane z = 3 in the world
 constexpr double kBoxDepth = 1.5;
 constexpr double kBoxHalf = 0.25;  // the box's front face: |x|, |y| <= 0.25 m at z = 1.5
 
 PinholeCamera camera() {
-  return PinholeCamera(150.0, 150.0, 80.0, 60.0, kWidth, kHeight);
+  return PinholeCamera(150.0, 150.0, 80.0, 60.0, kCheckWidth, kCheckHeight);
 }
 
 SE3 camera_at(double x) {
@@ -30,15 +30,15 @@ SE3 camera_at(double x) {
 // with `noise`, Kinect-like axial noise (camera/depth_noise.hpp).
 cv::Mat render(double x, bool with_box, std::mt19937* noise = nullptr) {
   const PinholeCamera cam = camera();
-  cv::Mat depth(kHeight, kWidth, CV_32FC1);
+  cv::Mat depth(kCheckHeight, kCheckWidth, CV_32FC1);
   std::normal_distribution<double> normal;
-  for (int v = 0; v < kHeight; ++v) {
-    for (int u = 0; u < kWidth; ++u) {
+  for (int v = 0; v < kCheckHeight; ++v) {
+    for (int u = 0; u < kCheckWidth; ++u) {
       const Eigen::Vector3d ray = cam.unproject({u, v}, 1.0);
       const double box_x = x + kBoxDepth * ray.x();
       const double box_y = kBoxDepth * ray.y();
       const bool on_box = with_box && std::abs(box_x) <= kBoxHalf && std::abs(box_y) <= kBoxHalf;
-      double z = on_box ? kBoxDepth : kWall;
+      double z = on_box ? kBoxDepth : kWallDepth;
       if (noise != nullptr) {
         z += axial_depth_sigma(z) * normal(*noise);
       }
@@ -49,7 +49,7 @@ cv::Mat render(double x, bool with_box, std::mt19937* noise = nullptr) {
 }
 
 cv::Mat box_pixels(const cv::Mat& with_box) {
-  return with_box < static_cast<float>(0.5 * (kBoxDepth + kWall));
+  return with_box < static_cast<float>(0.5 * (kBoxDepth + kWallDepth));
 }
 
 TEST(FreeSpaceCheck, ABoxOthersSeeThroughIsTransientAndTheWallIsNot) {
@@ -69,8 +69,9 @@ TEST(FreeSpaceCheck, ABoxOthersSeeThroughIsTransientAndTheWallIsNot) {
   // Views 2-4 see the wall through all of the box: every box pixel is flagged but those of the
   // grid blocks the 3 x 3 opening trims at its outline.
   EXPECT_GE(box_flagged, 0.9 * cv::countNonZero(box));
-  EXPECT_LE(wall_flagged, 2 * (kWidth + kHeight));  // at most a block's width around the box
-  EXPECT_EQ(cv::countNonZero(transient(cv::Rect(0, 0, 20, kHeight))), 0);
+  // At most a block's width around the box.
+  EXPECT_LE(wall_flagged, 2 * (kCheckWidth + kCheckHeight));
+  EXPECT_EQ(cv::countNonZero(transient(cv::Rect(0, 0, 20, kCheckHeight))), 0);
 }
 
 TEST(FreeSpaceCheck, ViewsThatAlsoSeeTheBoxAreNoWitnessesAgainstIt) {

@@ -11,12 +11,12 @@
 namespace stillslam {
 namespace {
 
-constexpr float kWall = 3.0F;
+constexpr float kSpreadWallDepth = 3.0F;
 constexpr float kPerson = 2.0F;
 const cv::Rect kBody(40, 20, 20, 60);  // the person, in front of the wall
 
 cv::Mat wall_with_person() {
-  cv::Mat depth(120, 100, CV_32FC1, cv::Scalar(kWall));
+  cv::Mat depth(120, 100, CV_32FC1, cv::Scalar(kSpreadWallDepth));
   depth(kBody).setTo(kPerson);
   return depth;
 }

@@ -23,7 +23,7 @@ double luminance_psnr(const cv::Mat& image, const cv::Mat& reference, const cv::
   return test::psnr_inside(a, b, inside);
 }
 
-const PinholeCamera kCamera(500.0, 500.0, 160.0, 120.0, 320, 240);
+const PinholeCamera kDeblurCamera(500.0, 500.0, 160.0, 120.0, 320, 240);
 
 Vector6d pan(double metres_per_second) {
   Vector6d xi = Vector6d::Zero();
@@ -40,7 +40,7 @@ DeblurSettings settings() {
 }
 
 TEST(MotionDeblurrer, LeavesSharpFramesAndStillCamerasAlone) {
-  MotionDeblurrer deblurrer(kCamera, settings());
+  MotionDeblurrer deblurrer(kDeblurCamera, settings());
   const cv::Mat sharp = test::textured_image(320, 240, 21);
   const cv::Mat depth(240, 320, CV_32F, cv::Scalar(2.0F));
   const auto outcome = deblurrer.enhance(sharp, depth, pan(1.0));
@@ -54,7 +54,7 @@ TEST(MotionDeblurrer, LeavesSharpFramesAndStillCamerasAlone) {
 }
 
 TEST(MotionDeblurrer, BringsABlurredFrameCloserToTheSharpOne) {
-  MotionDeblurrer deblurrer(kCamera, settings());
+  MotionDeblurrer deblurrer(kDeblurCamera, settings());
   const cv::Mat sharp = test::textured_image(320, 240, 22);
   // 1.2 m/s, 2 m away, 20 ms: 6 px.
   const cv::Mat depth(240, 320, CV_32F, cv::Scalar(2.0F));
@@ -79,7 +79,7 @@ TEST(MotionDeblurrer, EachTileTakesItsOwnDepth) {
   const cv::Mat far_blur = test::blur_by_translation(sharp, {3.0, 0.0});
   cv::Mat blurred = far_blur.clone();
   near_blur(cv::Rect(0, 0, 160, 240)).copyTo(blurred(cv::Rect(0, 0, 160, 240)));
-  MotionDeblurrer deblurrer(kCamera, settings());
+  MotionDeblurrer deblurrer(kDeblurCamera, settings());
   const auto outcome = deblurrer.enhance(blurred, depth, pan(1.2));
   ASSERT_TRUE(outcome.enhanced);
   EXPECT_NEAR(outcome.longest_kernel_px, 12.0, 0.2);
@@ -92,7 +92,7 @@ TEST(MotionDeblurrer, EachTileTakesItsOwnDepth) {
 }
 
 TEST(MotionDeblurrer, RejectsImagesAndDepthsOfTheWrongKind) {
-  MotionDeblurrer deblurrer(kCamera, settings());
+  MotionDeblurrer deblurrer(kDeblurCamera, settings());
   EXPECT_THROW((void)deblurrer.enhance(cv::Mat(240, 320, CV_16U), cv::Mat(), pan(1.0)),
                std::invalid_argument);
   EXPECT_THROW(

@@ -17,7 +17,7 @@
 namespace stillslam {
 namespace {
 
-constexpr double kTolerance = 1e-6;
+constexpr double kCommandTolerance = 1e-6;
 const char* const kEstimate = "est/bonn_crowd_f000-399__drift.txt";
 const char* const kGroundTruth = "gt/bonn_crowd_f000-399-groundtruth.txt";
 
@@ -43,7 +43,7 @@ std::string read_text(const std::filesystem::path& file) {
 void expect_figures(const nlohmann::json& figures, const std::array<double, 6>& expected) {
   const char* const names[] = {"rmse", "mean", "median", "std", "min", "max"};
   for (std::size_t k = 0; k < 6; ++k) {
-    EXPECT_NEAR(figures.at(names[k]).get<double>(), expected[k], kTolerance) << names[k];
+    EXPECT_NEAR(figures.at(names[k]).get<double>(), expected[k], kCommandTolerance) << names[k];
   }
 }
 
@@ -72,11 +72,11 @@ TEST(EvalCommand, WritesTheTumFiguresAsJsonAndPerFrameErrors) {
   // The table's rotational median went through "%f" in radians (see tum_reference_test.cpp):
   // 1.687819 deg is 0.029458 rad printed, so compare the median at that resolution.
   const auto& rotation = rpe.at("rotation");
-  EXPECT_NEAR(rotation.at("rmse").get<double>(), 2.273018, kTolerance);
-  EXPECT_NEAR(rotation.at("mean").get<double>(), 1.913560, kTolerance);
-  EXPECT_NEAR(rotation.at("std").get<double>(), 1.226743, kTolerance);
-  EXPECT_NEAR(rotation.at("min").get<double>(), 0.150634, kTolerance);
-  EXPECT_NEAR(rotation.at("max").get<double>(), 5.186437, kTolerance);
+  EXPECT_NEAR(rotation.at("rmse").get<double>(), 2.273018, kCommandTolerance);
+  EXPECT_NEAR(rotation.at("mean").get<double>(), 1.913560, kCommandTolerance);
+  EXPECT_NEAR(rotation.at("std").get<double>(), 1.226743, kCommandTolerance);
+  EXPECT_NEAR(rotation.at("min").get<double>(), 0.150634, kCommandTolerance);
+  EXPECT_NEAR(rotation.at("max").get<double>(), 5.186437, kCommandTolerance);
   EXPECT_EQ(fmt::format("{:.6f}", rotation.at("median").get<double>() * std::numbers::pi / 180.0),
             "0.029458");
   // The schema has exactly these keys.
@@ -103,7 +103,7 @@ TEST(EvalCommand, WritesTheTumFiguresAsJsonAndPerFrameErrors) {
     ++lines;
   }
   EXPECT_EQ(lines, 431);
-  EXPECT_NEAR(std::sqrt(sum_of_squares / lines), 0.090739, kTolerance);
+  EXPECT_NEAR(std::sqrt(sum_of_squares / lines), 0.090739, kCommandTolerance);
 
   const std::string printed = read_text(dir / "stdout.txt");
   EXPECT_NE(printed.find("rmse 0.090739 m"), std::string::npos) << printed;

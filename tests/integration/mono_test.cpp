@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kFrames = 150;
+constexpr int kMonoFrames = 150;
 // Measured on this room (seed 3, 150 frames, deterministic): map from frames 0 and 5, 145 of 145
 // frames after it tracked, Sim(3) ATE RMSE 0.0022 m (stereo on the same room: 0.0020 m). The
 // bound is the 1 cm issue 11 sets for synthetic stereo: a wrong two-view motion, or scale drift
@@ -29,7 +29,7 @@ class MonocularSequences : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::make_unique<TempDir>();
-    const auto room = synth_static_room(path("room"), kFrames, 3);
+    const auto room = synth_static_room(path("room"), kMonoFrames, 3);
     ASSERT_EQ(room.exit_code, 0) << room.output;
     const auto euroc =
         render_synthetic("--layout euroc --scenario static --frames 40 --seed 3", path("euroc"));
@@ -54,7 +54,7 @@ TEST_F(MonocularSequences, StaticRoomInitialisesWithinThirtyFramesAndTracksToThe
   // Issue 11: initialised within 30 frames, and every frame after that tracked.
   EXPECT_LE(before_map, 30);
   EXPECT_EQ(summary["lost"], 0);
-  EXPECT_EQ(summary["tracked"].get<int>(), kFrames - before_map);
+  EXPECT_EQ(summary["tracked"].get<int>(), kMonoFrames - before_map);
 
   const auto metrics = read_json(path("room-mono") / "metrics.json");
   EXPECT_EQ(metrics["ate"]["alignment"], "sim3");

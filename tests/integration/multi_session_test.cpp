@@ -30,21 +30,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kFrames = 360;  // 1.5 revolutions
-constexpr int kFirstSessionFrames = 120;
+constexpr int kSessionFrames = 360;  // 1.5 revolutions
+constexpr int kFirstOfTwoSessionsFrames = 120;
 constexpr int kSecondSessionStart = 180;
 
 class MultiSession : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::make_unique<TempDir>();
-    const auto made = render_synthetic(
-        "--scenario loop --frames " + std::to_string(kFrames) + " --loop-revisit 0.5 --seed 3",
-        room());
+    const auto made =
+        render_synthetic("--scenario loop --frames " + std::to_string(kSessionFrames) +
+                             " --loop-revisit 0.5 --seed 3",
+                         room());
     ASSERT_EQ(made.exit_code, 0) << made.output;
-    const auto first = run_without_detector(room(), path("first"),
-                                            "--max-frames " + std::to_string(kFirstSessionFrames) +
-                                                " --save-map " + quoted(first_map().string()));
+    const auto first =
+        run_without_detector(room(), path("first"),
+                             "--max-frames " + std::to_string(kFirstOfTwoSessionsFrames) +
+                                 " --save-map " + quoted(first_map().string()));
     ASSERT_EQ(first.exit_code, 0) << first.output;
   }
   static void TearDownTestSuite() { dir_.reset(); }
@@ -184,7 +186,8 @@ TEST_F(MultiSession, ASessionThatCannotRelocaliseStartsAMapThatMergesIntoTheLoad
   EXPECT_LT(translation_error, 0.05);
   EXPECT_LT(rotation_error_deg, 2.0);
   EXPECT_GT(joint.statistics.pairs,
-            static_cast<std::size_t>(kFirstSessionFrames + kFrames - kSecondSessionStart - 20));
+            static_cast<std::size_t>(kFirstOfTwoSessionsFrames + kSessionFrames -
+                                     kSecondSessionStart - 20));
   EXPECT_LT(joint.statistics.rmse, 0.03);
   EXPECT_LT(second_in_first.statistics.rmse, 0.03);
 
@@ -239,7 +242,8 @@ TEST_F(MultiSession, ARealTimeSessionMergesWhileTrackingGoesOn) {
   std::cout << "[ multi-session ] real time: ATE both sessions, one alignment "
             << joint.statistics.rmse << " m over " << joint.statistics.pairs << " frames\n";
   EXPECT_GT(joint.statistics.pairs,
-            static_cast<std::size_t>(kFirstSessionFrames + kFrames - kSecondSessionStart - 20));
+            static_cast<std::size_t>(kFirstOfTwoSessionsFrames + kSessionFrames -
+                                     kSecondSessionStart - 20));
   EXPECT_LT(joint.statistics.rmse, 0.03);
   // No frame left in the absorbed map's old frame (measured: at most 0.026 m; such a frame was
   // 0.5 m off).

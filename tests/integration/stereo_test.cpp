@@ -22,16 +22,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kFrames = 150;
+constexpr int kStereoFrames = 150;
 
 class StereoSequences : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::make_unique<TempDir>();
     for (const char* scenario : {"static", "dynamic"}) {
-      const auto result = render_synthetic(std::string("--layout euroc --scenario ") + scenario +
-                                               " --frames " + std::to_string(kFrames) + " --seed 3",
-                                           *dir_ / scenario);
+      const auto result =
+          render_synthetic(std::string("--layout euroc --scenario ") + scenario + " --frames " +
+                               std::to_string(kStereoFrames) + " --seed 3",
+                           *dir_ / scenario);
       ASSERT_EQ(result.exit_code, 0) << result.output;
     }
     const auto small =
@@ -61,9 +62,9 @@ class StereoSequences : public ::testing::Test {
 void expect_tracked_to_the_end(const fs::path& out, double max_ate) {
   const auto stats = read_json(out / "stats.json");
   EXPECT_EQ(stats["run"]["sensor"], "stereo");
-  EXPECT_EQ(stats["summary"]["tracked"], kFrames);
+  EXPECT_EQ(stats["summary"]["tracked"], kStereoFrames);
   const auto metrics = read_json(out / "metrics.json");
-  EXPECT_EQ(metrics["ate"]["pairs"], kFrames);
+  EXPECT_EQ(metrics["ate"]["pairs"], kStereoFrames);
   const double ate = metrics["ate"]["rmse"].get<double>();
   std::cout << out.filename().string() << ": ATE RMSE " << ate << " m over "
             << metrics["ate"]["pairs"] << " frames\n";

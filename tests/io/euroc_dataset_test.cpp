@@ -14,6 +14,7 @@
 #include "fake_tum_dataset.hpp"
 #include "stillslam/io/euroc_dataset.hpp"
 #include "stillslam/util/error.hpp"
+#include "support/expect_error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace stillslam {
@@ -105,17 +106,7 @@ struct FakeEuroc {
   }
 };
 
-template <typename Call>
-void expect_error(Call call, const std::vector<std::string>& words) {
-  try {
-    call();
-    ADD_FAILURE() << "no Error thrown; expected one containing '" << words.front() << "'";
-  } catch (const Error& e) {
-    for (const auto& word : words) {
-      EXPECT_THAT(e.what(), HasSubstr(word));
-    }
-  }
-}
+using test::expect_error;
 
 TEST(EurocCameraYaml, ReadsIntrinsicsDistortionResolutionAndExtrinsics) {
   FakeEuroc fake;

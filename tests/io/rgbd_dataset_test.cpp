@@ -12,6 +12,7 @@
 #include "fake_tum_dataset.hpp"
 #include "stillslam/io/rgbd_dataset.hpp"
 #include "stillslam/util/error.hpp"
+#include "support/expect_error.hpp"
 #include "support/shared_data.hpp"
 #include "support/temp_dir.hpp"
 
@@ -25,17 +26,7 @@ using ::testing::HasSubstr;
 
 const RgbdImageExpectations kFakeExpect{kFakeWidth, kFakeHeight, 5000.0, true};
 
-template <typename Call>
-void expect_error(Call call, const std::vector<std::string>& words) {
-  try {
-    call();
-    ADD_FAILURE() << "no Error thrown; expected one containing '" << words.front() << "'";
-  } catch (const Error& e) {
-    for (const auto& word : words) {
-      EXPECT_THAT(e.what(), HasSubstr(word));
-    }
-  }
-}
+using test::expect_error;
 
 TEST(RgbdDatasetOpen, ReadsAssociationsWhenPresent) {
   test::TempDir dir;

@@ -28,15 +28,6 @@ BundleAdjustmentOptions converging_options() {
   return options;
 }
 
-double worst_keyframe_error(const WallMap& wall) {
-  double worst = 0.0;
-  for (std::size_t k = 0; k < wall.keyframes.size(); ++k) {
-    const SE3 error = wall.keyframes[k]->pose() * wall.true_poses[k].inverse();
-    worst = std::max(worst, error.translation().norm());
-  }
-  return worst;
-}
-
 TEST(GlobalBundleAdjustment, InStepPullsTheDisturbedMapBackOntoItsMeasurements) {
   auto wall = disturbed_wall_map();
   ASSERT_GT(worst_keyframe_error(*wall), 0.02);

@@ -11,15 +11,6 @@
 namespace stillslam {
 namespace {
 
-double worst_keyframe_error(const test::WallMap& wall) {
-  double worst = 0.0;
-  for (std::size_t k = 0; k < wall.keyframes.size(); ++k) {
-    worst = std::max(
-        worst, (wall.keyframes[k]->pose() * wall.true_poses[k].inverse()).translation().norm());
-  }
-  return worst;
-}
-
 TEST(LocalBundleAdjustment, PointsAndLinesComeBackAndAWrongLineObservationIsDropped) {
   // Six keyframes: with four, this narrow sweep lets a line fitted to the wrong segment and one
   // right one cost as little under Huber's kernel as the true line (the right ones' errors grow
@@ -37,7 +28,7 @@ TEST(LocalBundleAdjustment, PointsAndLinesComeBackAndAWrongLineObservationIsDrop
   for (KeyFrame* keyframe : wall->keyframes) {
     keyframe->update_connections();
   }
-  ASSERT_GT(worst_keyframe_error(*wall), 0.02);
+  ASSERT_GT(test::worst_keyframe_error(*wall), 0.02);
 
   const LocalBundleAdjustmentReport report =
       adjust_local_window(wall->map, *observer, MappingSettings{}, nullptr);
@@ -50,7 +41,7 @@ TEST(LocalBundleAdjustment, PointsAndLinesComeBackAndAWrongLineObservationIsDrop
   EXPECT_EQ(observer->line_landmark(kWrongLine), nullptr);
   EXPECT_FALSE(wall->lines[kWrongLine]->is_observed_by(observer));
   EXPECT_FALSE(wall->lines[kWrongLine]->is_bad()) << "five keyframes still observe it";
-  EXPECT_LT(worst_keyframe_error(*wall), 1e-3);
+  EXPECT_LT(test::worst_keyframe_error(*wall), 1e-3);
   for (std::size_t l = 0; l < wall->lines.size(); ++l) {
     const MapLine& line = *wall->lines[l];
     const LineSegment3d& truth = wall->segments[l];

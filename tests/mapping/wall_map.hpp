@@ -3,6 +3,7 @@
 // wavy wall 3 m ahead, measured exactly (RGB-D: pixel, depth, virtual right u), optionally with
 // line landmarks between wall points measured by their segments' endpoints; the keyframes after
 // the first and every landmark disturbed off their measurements.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -134,6 +135,16 @@ inline std::unique_ptr<WallMap> disturbed_wall_map(bool with_lines = false, int 
     wall->keyframes[k]->set_pose(nudge * wall->true_poses[k]);
   }
   return wall;
+}
+
+// The largest distance of a keyframe from its true position, in metres.
+inline double worst_keyframe_error(const WallMap& wall) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < wall.keyframes.size(); ++k) {
+    const SE3 error = wall.keyframes[k]->pose() * wall.true_poses[k].inverse();
+    worst = std::max(worst, error.translation().norm());
+  }
+  return worst;
 }
 
 }  // namespace stillslam::test

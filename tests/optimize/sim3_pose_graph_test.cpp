@@ -14,10 +14,10 @@
 namespace stillslam {
 namespace {
 
-constexpr int kLoopPoses = 40;
+constexpr int kScaleDriftPoses = 40;
 
-std::vector<SE3> circle_truth() {
-  return test::circle_poses(kLoopPoses);
+std::vector<SE3> scale_drift_truth() {
+  return test::circle_poses(kScaleDriftPoses);
 }
 
 double mean_position_error(const Sim3PoseGraphProblem& graph, const std::vector<SE3>& truth) {
@@ -36,7 +36,7 @@ double mean_position_error(const Sim3PoseGraphProblem& graph, const std::vector<
 Sim3PoseGraphProblem scale_drifting_loop(const std::vector<SE3>& truth, std::mt19937& rng) {
   Sim3PoseGraphProblem graph;
   graph.nodes.push_back({Sim3(1.0, truth[0]), true});
-  for (int i = 0; i + 1 < kLoopPoses; ++i) {
+  for (int i = 0; i + 1 < kScaleDriftPoses; ++i) {
     const SE3 exact = truth[i].inverse() * truth[i + 1];
     const Sim3 measured(1.02, test::perturb(exact, 0.005, 0.002, rng));
     graph.edges.push_back(
@@ -45,14 +45,14 @@ Sim3PoseGraphProblem scale_drifting_loop(const std::vector<SE3>& truth, std::mt1
   }
   // S_last_first with the truth's rigid motion: the loop measures the first keyframe at the
   // world's scale (1) from the last keyframe's frame: the relative scale 1 / s_last.
-  const Sim3 last_to_first(1.0, truth[kLoopPoses - 1].inverse() * truth[0]);
-  graph.edges.push_back({kLoopPoses - 1, 0, last_to_first, 1.0});
+  const Sim3 last_to_first(1.0, truth[kScaleDriftPoses - 1].inverse() * truth[0]);
+  graph.edges.push_back({kScaleDriftPoses - 1, 0, last_to_first, 1.0});
   return graph;
 }
 
 TEST(Sim3PoseGraph, LoopEdgeCorrectsTheScaleDriftOnACircle) {
   std::mt19937 rng(31);
-  const std::vector<SE3> truth = circle_truth();
+  const std::vector<SE3> truth = scale_drift_truth();
   Sim3PoseGraphProblem graph = scale_drifting_loop(truth, rng);
   const double position_before = mean_position_error(graph, truth);
   const double last_scale_before = graph.nodes.back().S_world_camera.scale();
@@ -80,25 +80,25 @@ TEST(Sim3PoseGraph, LoopEdgeCorrectsTheScaleDriftOnACircle) {
 
 TEST(Sim3PoseGraph, ExactMeasurementsRecoverTheTruthFromPerturbedNodes) {
   std::mt19937 rng(2);
-  const std::vector<SE3> truth = circle_truth();
+  const std::vector<SE3> truth = scale_drift_truth();
   std::vector<Sim3> truth_with_scale;
-  for (int i = 0; i < kLoopPoses; ++i) {
+  for (int i = 0; i < kScaleDriftPoses; ++i) {
     truth_with_scale.emplace_back(1.0 + 0.01 * i, truth[i]);
   }
   Sim3PoseGraphProblem graph;
-  for (int i = 0; i < kLoopPoses; ++i) {
+  for (int i = 0; i < kScaleDriftPoses; ++i) {
     const Sim3 start =
         i == 0 ? truth_with_scale[0]
                : Sim3(1.1 * truth_with_scale[i].scale(), test::perturb(truth[i], 0.2, 0.1, rng));
     graph.nodes.push_back({start, i == 0});
   }
-  for (int i = 0; i < kLoopPoses; ++i) {
-    const int j = (i + 1) % kLoopPoses;
+  for (int i = 0; i < kScaleDriftPoses; ++i) {
+    const int j = (i + 1) % kScaleDriftPoses;
     graph.edges.push_back({static_cast<std::size_t>(i), static_cast<std::size_t>(j),
                            truth_with_scale[i].inverse() * truth_with_scale[j], 1.0});
   }
   optimize_sim3_pose_graph(graph);
-  for (int i = 0; i < kLoopPoses; ++i) {
+  for (int i = 0; i < kScaleDriftPoses; ++i) {
     const Sim3& found = graph.nodes[i].S_world_camera;
     EXPECT_NEAR(found.scale(), truth_with_scale[i].scale(), 1e-6) << "node " << i;
     EXPECT_LT((found.translation() - truth[i].translation()).norm(), 1e-6) << "node " << i;

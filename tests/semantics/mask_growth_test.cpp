@@ -14,7 +14,7 @@ namespace {
 using test::full_image_mask;
 using test::mask_iou;
 
-constexpr float kWall = 4.0F;
+constexpr float kGrowthWallDepth = 4.0F;
 
 Detection person_box(const cv::Rect2f& box) {
   Detection person;
@@ -38,7 +38,7 @@ std::vector<Detection> masked(std::vector<Detection> detections, const cv::Mat& 
 }
 
 TEST(MaskGrowth, ACloseTorsoTheBoxCutsIsCoveredToItsOutline) {
-  cv::Mat depth(480, 640, CV_32F, cv::Scalar(kWall));
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(kGrowthWallDepth));
   cv::Mat truth(480, 640, CV_8U, cv::Scalar(0));
   // Cut by the image bottom (no feet, no floor in view).
   cv::rectangle(truth, cv::Rect(150, 40, 300, 440), cv::Scalar(255), cv::FILLED);
@@ -56,7 +56,7 @@ TEST(MaskGrowth, ACloseTorsoTheBoxCutsIsCoveredToItsOutline) {
 }
 
 TEST(MaskGrowth, APersonCutByTheImageBorderIsCoveredUpToTheBorder) {
-  cv::Mat depth(480, 640, CV_32F, cv::Scalar(kWall));
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(kGrowthWallDepth));
   cv::Mat truth(480, 640, CV_8U, cv::Scalar(0));
   // Half a torso reaching in over the left border, rows 40..300; the box stops short of the
   // border and of the shoulder.
@@ -73,7 +73,7 @@ TEST(MaskGrowth, APersonCutByTheImageBorderIsCoveredUpToTheBorder) {
 }
 
 TEST(MaskGrowth, TwoOverlappingPeopleAtDifferentDepthsKeepTheirOwnPixels) {
-  cv::Mat depth(480, 640, CV_32F, cv::Scalar(kWall));
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(kGrowthWallDepth));
   cv::Mat far_person(480, 640, CV_8U, cv::Scalar(0));
   cv::Mat near_person(480, 640, CV_8U, cv::Scalar(0));
   cv::rectangle(far_person, cv::Rect(200, 60, 160, 360), cv::Scalar(255), cv::FILLED);
@@ -95,7 +95,7 @@ TEST(MaskGrowth, TwoOverlappingPeopleAtDifferentDepthsKeepTheirOwnPixels) {
 }
 
 TEST(MaskGrowth, DoesNotSpreadIntoTheFloorBesideTheFeet) {
-  cv::Mat depth(480, 640, CV_32F, cv::Scalar(kWall));
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(kGrowthWallDepth));
   // A floor rising to meet the person's feet: at the feet's depth where they stand.
   for (int v = 300; v < 480; ++v) {
     depth.row(v).setTo(1.8F - 0.004F * static_cast<float>(v - 420));
@@ -113,7 +113,7 @@ TEST(MaskGrowth, DoesNotSpreadIntoTheFloorBesideTheFeet) {
 TEST(DepthLayerMask, StopsAtTheStepToACounterInsideTheDepthBand) {
   // A counter 0.3 m behind the person (inside the layer's +-0.4 m band) fills the box around
   // him; a one-pixel dropout rim around his outline, as Kinect and dynaug leave.
-  cv::Mat depth(480, 640, CV_32F, cv::Scalar(kWall));
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(kGrowthWallDepth));
   depth(cv::Rect(150, 100, 340, 380)).setTo(2.3F);
   cv::Mat truth(480, 640, CV_8U, cv::Scalar(0));
   cv::rectangle(truth, cv::Rect(280, 60, 80, 360), cv::Scalar(255), cv::FILLED);

@@ -83,7 +83,7 @@ TEST(PortraitBlob, NormalisesAsSinetWasTrained) {
   }
 }
 
-std::string error_of(const PortraitSegmenterSettings& settings) {
+std::string segmenter_error_of(const PortraitSegmenterSettings& settings) {
   try {
     PortraitSegmenter segmenter(settings);
   } catch (const Error& error) {
@@ -94,12 +94,12 @@ std::string error_of(const PortraitSegmenterSettings& settings) {
 
 TEST(PortraitSegmenter, MissingModelFileIsAnErrorNamingIt) {
   test::TempDir dir;
-  const std::string message = error_of({.models_dir = dir.path()});
+  const std::string message = segmenter_error_of({.models_dir = dir.path()});
   EXPECT_NE(message.find((dir.path() / "sinet_portrait" / "SINet.onnx").string()),
             std::string::npos)
       << message;
   EXPECT_NE(message.find("missing"), std::string::npos) << message;
-  EXPECT_NE(error_of({.model = "sinet_v9"}).find("sinet_portrait"), std::string::npos);
+  EXPECT_NE(segmenter_error_of({.model = "sinet_v9"}).find("sinet_portrait"), std::string::npos);
 }
 
 TEST(PortraitSegmenter, TruncatedModelFailsItsChecksumAndCvDnnAlike) {
@@ -110,10 +110,10 @@ TEST(PortraitSegmenter, TruncatedModelFailsItsChecksumAndCvDnnAlike) {
   fs::copy_file(models / "SINet.onnx", onnx);
   fs::permissions(onnx, fs::perms::owner_write, fs::perm_options::add);
   fs::resize_file(onnx, 100000);
-  std::string message = error_of({.models_dir = dir.path()});
+  std::string message = segmenter_error_of({.models_dir = dir.path()});
   EXPECT_NE(message.find(onnx.string()), std::string::npos) << message;
   EXPECT_NE(message.find("sha256"), std::string::npos) << message;
-  message = error_of({.models_dir = dir.path(), .verify_checksums = false});
+  message = segmenter_error_of({.models_dir = dir.path(), .verify_checksums = false});
   EXPECT_NE(message.find(onnx.string()), std::string::npos) << message;
   EXPECT_NE(message.find("cv::dnn"), std::string::npos) << message;
 }
@@ -333,11 +333,11 @@ TEST(PortraitSegmenter, AnInputSizeTheExportCannotTakeIsAnErrorNamingIt) {
   STILLSLAM_REQUIRE_SHARED(models, "models/sinet_portrait");
   PortraitSegmenterSettings settings = shared_settings();
   settings.input_size = {256, 256};
-  const std::string message = error_of(settings);
+  const std::string message = segmenter_error_of(settings);
   EXPECT_NE(message.find("256x256"), std::string::npos) << message;
   EXPECT_NE(message.find("only takes 320x320"), std::string::npos) << message;
   settings.input_size = {320, 320};  // its own size, said explicitly
-  EXPECT_EQ(error_of(settings), "no error");
+  EXPECT_EQ(segmenter_error_of(settings), "no error");
 }
 
 // The detector of the wiring tests: the standing man of walking_xyz, as a box.

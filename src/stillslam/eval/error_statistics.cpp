@@ -25,21 +25,26 @@ ErrorStatistics compute_error_statistics(std::span<const double> errors) {
     squared_deviation += (e - mean) * (e - mean);
   }
 
-  std::vector<double> sorted(errors.begin(), errors.end());
-  std::sort(sorted.begin(), sorted.end());
-  const std::size_t half = sorted.size() / 2;
-  const double median =
-      sorted.size() % 2 == 1 ? sorted[half] : 0.5 * (sorted[half - 1] + sorted[half]);
-
+  const auto [min, max] = std::minmax_element(errors.begin(), errors.end());
   ErrorStatistics statistics;
   statistics.pairs = errors.size();
   statistics.rmse = std::sqrt(sum_of_squares / count);
   statistics.mean = mean;
-  statistics.median = median;
+  statistics.median = median_of(errors);
   statistics.std = std::sqrt(squared_deviation / count);
-  statistics.min = sorted.front();
-  statistics.max = sorted.back();
+  statistics.min = *min;
+  statistics.max = *max;
   return statistics;
+}
+
+double median_of(std::span<const double> values) {
+  if (values.empty()) {
+    throw Error("median: no values");
+  }
+  std::vector<double> sorted(values.begin(), values.end());
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t half = sorted.size() / 2;
+  return sorted.size() % 2 == 1 ? sorted[half] : 0.5 * (sorted[half - 1] + sorted[half]);
 }
 
 }  // namespace stillslam

@@ -20,4 +20,8 @@ struct ErrorStatistics {
 // Throws stillslam::Error for an empty series (numpy would return NaN with a warning).
 ErrorStatistics compute_error_statistics(std::span<const double> errors);
 
+// numpy.median: the middle value, the mean of the two middle ones for an even count. Throws
+// stillslam::Error for an empty series.
+double median_of(std::span<const double> values);
+
 }  // namespace stillslam

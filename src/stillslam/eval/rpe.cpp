@@ -26,12 +26,6 @@ double rotation_angle(const Eigen::Matrix4d& transform) {
   return std::acos(std::min(1.0, std::max(-1.0, cosine)));
 }
 
-double median_of(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t half = values.size() / 2;
-  return values.size() % 2 == 1 ? values[half] : 0.5 * (values[half - 1] + values[half]);
-}
-
 // The script's check that the two stamp lists overlap at all before pairing.
 std::size_t overlapping_estimate_stamps(std::span<const double> gt_stamps,
                                         std::span<const double> est_stamps, double offset) {

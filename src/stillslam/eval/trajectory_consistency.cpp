@@ -11,8 +11,8 @@
 namespace stillslam {
 namespace {
 
-double median_of(std::span<const double> values) {
-  return values.empty() ? 0.0 : compute_error_statistics(values).median;
+double median_or_zero(std::span<const double> values) {
+  return values.empty() ? 0.0 : median_of(values);
 }
 
 // The pose nearest in time to `timestamp` (trajectory sorted by time), if within max_difference.
@@ -71,7 +71,7 @@ ConsistencyResult trajectory_consistency(std::span<const FramePairMatches> pairs
                                   *world_from_first * options.body_from_colour;
     const std::vector<double> errors = reprojection_errors(pair.matches, second_from_first, camera);
     result.pairs.push_back(
-        {pair.first_timestamp, pair.second_timestamp, errors.size(), median_of(errors)});
+        {pair.first_timestamp, pair.second_timestamp, errors.size(), median_or_zero(errors)});
     all_errors.insert(all_errors.end(), errors.begin(), errors.end());
   }
   if (result.pairs.empty()) {
@@ -87,7 +87,7 @@ ConsistencyResult trajectory_consistency(std::span<const FramePairMatches> pairs
     };
     result.within_2px = within(2.0);
     result.within_3px = within(3.0);
-    result.median_px = median_of(all_errors);
+    result.median_px = median_or_zero(all_errors);
   }
   return result;
 }

@@ -23,6 +23,11 @@ struct OrbMatcherSettings {
   int th_low = kThLow;
   // Lowe's test: accept the best candidate only if best < ratio * second best.
   float nn_ratio = 0.75F;
+  [[nodiscard]] OrbMatcherSettings with_nn_ratio(float ratio) const {
+    OrbMatcherSettings copy = *this;
+    copy.nn_ratio = ratio;
+    return copy;
+  }
   // Keep only matches whose keypoint angle difference falls in the dominant bins of a histogram:
   // one rigid image motion rotates all keypoints alike.
   bool check_orientation = true;

@@ -13,7 +13,6 @@
 
 namespace stillslam {
 namespace {
-constexpr std::uint64_t kNoId = std::numeric_limits<std::uint64_t>::max();
 constexpr std::uint32_t kMaxPyramidLevels = 32;
 constexpr int kMaxLineOctave = 8;
 // Bytes of the fixed-size records, to bound counts before anything is allocated for them.
@@ -290,7 +289,7 @@ class MapDecoder {
   }
 
   KeyFrame* keyframe_or_none(std::uint64_t id, const char* what) const {
-    if (id == kNoId) {
+    if (id == kNoKeyframeId) {
       return nullptr;
     }
     const auto it = keyframes_.find(id);

@@ -37,7 +37,6 @@
 
 namespace stillslam {
 namespace {
-constexpr std::uint64_t kNoId = std::numeric_limits<std::uint64_t>::max();
 
 void write_vector(ByteWriter& out, const Eigen::Vector3d& v) {
   out.f64(v.x());
@@ -69,7 +68,7 @@ void write_counts(ByteWriter& out, const VisibilityCounts& counts) {
 }
 
 std::uint64_t id_or_none(const KeyFrame* keyframe) {
-  return keyframe != nullptr ? keyframe->id() : kNoId;
+  return keyframe != nullptr ? keyframe->id() : kNoKeyframeId;
 }
 
 std::string camera_payload(const CameraRig& rig) {
@@ -239,7 +238,7 @@ std::string graph_payload(const std::vector<KeyFrame*>& keyframes) {
   ByteWriter out;
   for (const KeyFrame* keyframe : keyframes) {
     out.u64(keyframe->id());
-    out.u64(saved.contains(keyframe->parent()) ? keyframe->parent()->id() : kNoId);
+    out.u64(saved.contains(keyframe->parent()) ? keyframe->parent()->id() : kNoKeyframeId);
     ByteWriter edges;
     std::uint32_t edge_count = 0;
     for (const auto& [other, weight] : keyframe->connections()) {

@@ -16,6 +16,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +28,8 @@ inline constexpr std::array<char, 8> kMapFileMagic = {'S', 'T', 'L', 'M', 'A', '
 // held OpenCV BinaryDescriptor bytes, which the new descriptor cannot be matched against, so a
 // version-1 file is refused rather than relocalised against with garbage line matches.
 inline constexpr std::uint32_t kMapFileVersion = 2;
+// The id written where a keyframe reference is empty (e.g. the spanning tree's root parent).
+inline constexpr std::uint64_t kNoKeyframeId = std::numeric_limits<std::uint64_t>::max();
 
 enum class MapSection : std::uint32_t {
   camera = 1,        // the sensor and its calibration

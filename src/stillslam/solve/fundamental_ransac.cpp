@@ -12,8 +12,8 @@
 namespace stillslam::solve {
 namespace {
 
-constexpr std::size_t kMinimalSample = 8;
-constexpr int kRefitRounds = 3;
+constexpr std::size_t kEightPointSample = 8;
+constexpr int kFundamentalRefitRounds = 3;
 
 // Local optimisation (Chum, Matas, Kittler 2003, LO-RANSAC): refit the least-squares F on the
 // model's inliers and re-gate, a few rounds. The least-squares F averages the inliers' noise where
@@ -27,7 +27,7 @@ void locally_optimise(Eigen::Matrix3d& F, FundamentalScore& score,
   std::vector<bool> inliers(pixels1.size(), false);
   std::vector<Eigen::Vector2d> inlier1;
   std::vector<Eigen::Vector2d> inlier2;
-  for (int round = 0; round < kRefitRounds; ++round) {
+  for (int round = 0; round < kFundamentalRefitRounds; ++round) {
     score_fundamental(F, pixels1, pixels2, settings, &inliers);
     inlier1.clear();
     inlier2.clear();
@@ -98,7 +98,7 @@ double epipolar_distance(const Eigen::Matrix3d& F, const Eigen::Vector2d& p1,
 std::optional<Eigen::Matrix3d> fundamental_eight_point(std::span<const Eigen::Vector2d> pixels1,
                                                        std::span<const Eigen::Vector2d> pixels2,
                                                        double degeneracy_ratio) {
-  if (pixels1.size() != pixels2.size() || pixels1.size() < kMinimalSample) {
+  if (pixels1.size() != pixels2.size() || pixels1.size() < kEightPointSample) {
     return std::nullopt;
   }
   const Eigen::Matrix3d T1 = hartley_normalisation(pixels1);
@@ -141,15 +141,15 @@ FundamentalResult estimate_fundamental_ransac(std::span<const Eigen::Vector2d> p
                                               const FundamentalSettings& settings) {
   FundamentalResult result;
   result.inliers.assign(pixels1.size(), false);
-  if (pixels1.size() != pixels2.size() || pixels1.size() < kMinimalSample) {
+  if (pixels1.size() != pixels2.size() || pixels1.size() < kEightPointSample) {
     return result;
   }
 
   std::mt19937 rng(settings.ransac.seed);
   const std::size_t n = pixels1.size();
   std::vector<std::size_t> sample;
-  std::vector<Eigen::Vector2d> sample1(kMinimalSample);
-  std::vector<Eigen::Vector2d> sample2(kMinimalSample);
+  std::vector<Eigen::Vector2d> sample1(kEightPointSample);
+  std::vector<Eigen::Vector2d> sample2(kEightPointSample);
 
   std::optional<Eigen::Matrix3d> best_F;
   FundamentalScore best;
@@ -157,8 +157,8 @@ FundamentalResult estimate_fundamental_ransac(std::span<const Eigen::Vector2d> p
   int iteration = 0;
   while (iteration < needed) {
     ++iteration;
-    draw_distinct_indices(rng, n, kMinimalSample, sample);
-    for (std::size_t j = 0; j < kMinimalSample; ++j) {
+    draw_distinct_indices(rng, n, kEightPointSample, sample);
+    for (std::size_t j = 0; j < kEightPointSample; ++j) {
       sample1[j] = pixels1[sample[j]];
       sample2[j] = pixels2[sample[j]];
     }
@@ -173,7 +173,7 @@ FundamentalResult estimate_fundamental_ransac(std::span<const Eigen::Vector2d> p
       locally_optimise(*best_F, best, pixels1, pixels2, settings);
       needed = required_ransac_iterations(
           static_cast<double>(best.inlier_count) / static_cast<double>(n),
-          static_cast<int>(kMinimalSample), settings.ransac.probability,
+          static_cast<int>(kEightPointSample), settings.ransac.probability,
           settings.ransac.max_iterations);
     }
   }

@@ -11,7 +11,7 @@
 namespace stillslam::solve {
 namespace {
 
-constexpr std::size_t kMinimalSample = 4;
+constexpr std::size_t kFourPointSample = 4;
 
 // Squared distance between `to` and `from` mapped by H, or infinity when H sends `from` to
 // infinity.
@@ -29,7 +29,7 @@ double squared_transfer_error(const Eigen::Matrix3d& H, const Eigen::Vector2d& f
 std::optional<Eigen::Matrix3d> homography_dlt(std::span<const Eigen::Vector2d> pixels1,
                                               std::span<const Eigen::Vector2d> pixels2,
                                               double degeneracy_ratio) {
-  if (pixels1.size() != pixels2.size() || pixels1.size() < kMinimalSample) {
+  if (pixels1.size() != pixels2.size() || pixels1.size() < kFourPointSample) {
     return std::nullopt;
   }
   const Eigen::Matrix3d T1 = hartley_normalisation(pixels1);

@@ -12,7 +12,7 @@
 namespace stillslam::solve {
 namespace {
 
-constexpr std::size_t kMinimalSample = 4;  // three for P3P, one to choose among its roots
+constexpr std::size_t kPnpSample = 4;  // three for P3P, one to choose among its roots
 
 // Second over first singular value of the centred points: ~0 when they lie on a line or coincide.
 double spread_ratio(const std::vector<Eigen::Vector3d>& points) {
@@ -157,8 +157,8 @@ PnpResult estimate_pose_pnp_ransac(std::span<const PnpCorrespondence> correspond
   PnpResult result;
   const std::size_t n = correspondences.size();
   result.inliers.assign(n, false);
-  const auto min_inliers = static_cast<std::size_t>(
-      std::max(settings.ransac.min_inliers, static_cast<int>(kMinimalSample)));
+  const auto min_inliers =
+      static_cast<std::size_t>(std::max(settings.ransac.min_inliers, static_cast<int>(kPnpSample)));
   if (n < min_inliers) {
     return result;
   }
@@ -166,7 +166,7 @@ PnpResult estimate_pose_pnp_ransac(std::span<const PnpCorrespondence> correspond
   const cv::Mat K = camera.intrinsic_matrix();
   std::mt19937 rng(settings.ransac.seed);
   std::vector<std::size_t> sample;
-  std::vector<Eigen::Vector3d> sample_points(kMinimalSample);
+  std::vector<Eigen::Vector3d> sample_points(kPnpSample);
   std::vector<bool> inliers(n, false);
 
   std::optional<SE3> best_pose;
@@ -175,8 +175,8 @@ PnpResult estimate_pose_pnp_ransac(std::span<const PnpCorrespondence> correspond
   int iteration = 0;
   while (iteration < needed) {
     ++iteration;
-    draw_distinct_indices(rng, n, kMinimalSample, sample);
-    for (std::size_t j = 0; j < kMinimalSample; ++j) {
+    draw_distinct_indices(rng, n, kPnpSample, sample);
+    for (std::size_t j = 0; j < kPnpSample; ++j) {
       sample_points[j] = correspondences[sample[j]].point_world;
     }
     if (!(spread_ratio(sample_points) > settings.min_spread_ratio)) {
@@ -194,7 +194,7 @@ PnpResult estimate_pose_pnp_ransac(std::span<const PnpCorrespondence> correspond
       best = gate;
       needed = required_ransac_iterations(
           static_cast<double>(best.inlier_count) / static_cast<double>(n),
-          static_cast<int>(kMinimalSample), settings.ransac.probability,
+          static_cast<int>(kPnpSample), settings.ransac.probability,
           settings.ransac.max_iterations);
     }
   }

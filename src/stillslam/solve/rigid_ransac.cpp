@@ -11,7 +11,7 @@
 namespace stillslam::solve {
 namespace {
 
-constexpr std::size_t kMinimalSample = 3;
+constexpr std::size_t kRigidSample = 3;
 
 double spread_ratio(const Eigen::Matrix3Xd& points) {
   if (points.cols() < 3) {
@@ -89,7 +89,7 @@ RigidResult estimate_transform_ransac(std::span<const PointPairObservation> pair
   RigidResult result;
   const std::size_t n = pairs.size();
   result.inliers.assign(n, false);
-  const int min_inliers = std::max(settings.ransac.min_inliers, static_cast<int>(kMinimalSample));
+  const int min_inliers = std::max(settings.ransac.min_inliers, static_cast<int>(kRigidSample));
   if (n < static_cast<std::size_t>(min_inliers)) {
     return result;
   }
@@ -103,7 +103,7 @@ RigidResult estimate_transform_ransac(std::span<const PointPairObservation> pair
   int iteration = 0;
   while (iteration < needed) {
     ++iteration;
-    draw_distinct_indices(rng, n, kMinimalSample, sample);
+    draw_distinct_indices(rng, n, kRigidSample, sample);
     const auto S = closed_form(pairs, sample, settings);
     if (!S) {
       continue;
@@ -113,7 +113,7 @@ RigidResult estimate_transform_ransac(std::span<const PointPairObservation> pair
       best = S;
       best_count = count;
       needed = required_ransac_iterations(
-          static_cast<double>(count) / static_cast<double>(n), static_cast<int>(kMinimalSample),
+          static_cast<double>(count) / static_cast<double>(n), static_cast<int>(kRigidSample),
           settings.ransac.probability, settings.ransac.max_iterations);
     }
   }

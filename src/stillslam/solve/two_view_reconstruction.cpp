@@ -21,7 +21,7 @@ constexpr std::size_t kSampleSize = 8;  // the 8-point F; the DLT H takes the sa
 // consistent with the motion even behind a camera, but gives no point (ORB-SLAM2's CheckRT).
 constexpr double kParallelRaysCosine = 0.99998;
 constexpr std::size_t kParallaxRank = 50;
-constexpr int kRefitRounds = 3;
+constexpr int kReconstructionRefitRounds = 3;
 
 struct ModelFit {
   Eigen::Matrix3d matrix = Eigen::Matrix3d::Zero();
@@ -55,7 +55,7 @@ ModelFit best_of(const std::vector<std::vector<std::size_t>>& samples,
   }
   ModelFit result{best->first, best->second, true};
   std::vector<bool> inliers(pixels1.size(), false);
-  for (int round = 0; round < kRefitRounds; ++round) {
+  for (int round = 0; round < kReconstructionRefitRounds; ++round) {
     score(result.matrix, &inliers);
     std::vector<Eigen::Vector2d> inlier1;
     std::vector<Eigen::Vector2d> inlier2;

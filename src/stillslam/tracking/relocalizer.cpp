@@ -12,11 +12,6 @@ constexpr int kMinBowMatches = 15;
 constexpr int kMinPnpInliers = 10;
 constexpr int kAcceptInliers = 50;
 
-OrbMatcherSettings with_ratio(OrbMatcherSettings settings, float ratio) {
-  settings.nn_ratio = ratio;
-  return settings;
-}
-
 std::set<MapPoint*> found_landmarks(const Frame& frame) {
   std::set<MapPoint*> found;
   for (MapPoint* point : frame.landmarks) {
@@ -31,8 +26,8 @@ std::set<MapPoint*> found_landmarks(const Frame& frame) {
 
 Relocalizer::Relocalizer(const TrackingSettings& settings)
     : settings_(settings),
-      bow_matcher_(with_ratio(settings.matcher, 0.75F)),
-      projection_matcher_(with_ratio(settings.matcher, 0.9F)) {}
+      bow_matcher_(settings.matcher.with_nn_ratio(0.75F)),
+      projection_matcher_(settings.matcher.with_nn_ratio(0.9F)) {}
 
 RelocalisationResult Relocalizer::relocalise(Frame& frame, const KeyframeDatabase& database) const {
   RelocalisationResult result;

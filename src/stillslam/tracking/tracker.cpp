@@ -9,11 +9,6 @@
 namespace stillslam {
 namespace {
 
-OrbMatcherSettings with_ratio(OrbMatcherSettings settings, float ratio) {
-  settings.nn_ratio = ratio;
-  return settings;
-}
-
 // Matches to temporary landmarks (no keyframe observation) served one pose only.
 template <typename Landmark>
 void drop_temporary(std::vector<Landmark*>& landmarks) {
@@ -48,8 +43,8 @@ Tracker::Tracker(Map& map, KeyframeDatabase& database, const Vocabulary& vocabul
       vocabulary_(vocabulary),
       mapper_(mapper),
       settings_(std::move(settings)),
-      motion_matcher_(with_ratio(settings_.matcher, 0.9F)),
-      bow_matcher_(with_ratio(settings_.matcher, 0.7F)),
+      motion_matcher_(settings_.matcher.with_nn_ratio(0.9F)),
+      bow_matcher_(settings_.matcher.with_nn_ratio(0.7F)),
       line_matcher_(settings_.lines.matcher),
       local_map_(settings_),
       relocalizer_(settings_),
