@@ -10,7 +10,7 @@
 # needs them must skip with a message, and nothing else may depend on them); then exactly the
 # tests that skipped for lack of ../shared run again with it (scripts/rerun_shared_skips.sh).
 #
-# The ThreadSanitizer step comes last and needs a build of its own (~15-25 min from a cold
+# The ThreadSanitizer step comes last and needs a build of its own (about 4 min from a cold
 # compiler cache on 2 cores). A CI run must end within 90 minutes, so when the steps before it
 # have already taken STILLSLAM_TSAN_LATEST_START_S seconds (55 min by default: a cold cache for
 # every build) it is skipped with a message saying so; with a warm cache it always runs.
