@@ -3,8 +3,9 @@
 #
 # Why: under ASan + UBSan most of a file's compile time is spent generating and instrumenting
 # the inline code of the headers it uses (Eigen, the standard library, OpenCV, fmt, googletest),
-# and every file generates its own copy. Measured on one folder's ten files, the unity file took
-# 15 core-seconds where the ten took 34; the cold build of every flavour is most of a cold CI run.
+# and every file generates its own copy. Measured under ASan on dynamics/'s ten files (both ways
+# with the precompiled headers tried then), the unity file took
+# 15 core-seconds where the ten took 34. A cold CI run fell from over 45 to 40 minutes.
 #
 # Why not CMake's own UNITY_BUILD: its generated files name the sources by absolute path, so a
 # clone in another folder never hits ccache. These name them relative to an include directory,
