@@ -17,6 +17,7 @@ namespace {
 TEST(EurocLayout, ReadsBackAsTheSequenceItWasWrittenFrom) {
   test::TempDir dir;
   SynthSettings settings = fixtures::small_settings(SynthScenario::dynamic, 4, 5, 160, 120);
+  settings.texel_size = 0.006;  // coarser textures build faster; the layout is the same
   settings.layout = SynthLayout::euroc;
   settings.stereo_baseline = 0.12;
   const auto summary = write_synthetic_dataset(settings, dir / "euroc");

@@ -34,6 +34,10 @@ SynthSettings blurred_static_room(double exposure_s) {
   // for the comparison to tell kernels apart.
   SynthSettings settings = fixtures::small_settings(SynthScenario::static_scene, 40, 3);
   settings.fps = 10.0;
+  // 6-mm texels build several times faster than the default 3 mm and blur alike: at 320x240 a
+  // pixel covers 4-15 mm of wall at 1-4 m, and the blur measure reads 0.189 / 0.241 / 0.366 at
+  // the three exposures below (0.181 / 0.245 / 0.374 with 3-mm texels).
+  settings.texel_size = 0.006;
   settings.exposure.exposure_s = exposure_s;
   settings.exposure.samples = 16;
   return settings;
@@ -98,6 +102,7 @@ TEST(SynthExposure, BlurIsTheCameraMotionKernelOfTheGroundTruth) {
 
 TEST(SynthExposure, MoverMasksCoverTheWholeSweep) {
   SynthSettings settings = fixtures::small_settings(SynthScenario::dynamic, 120, 1, 160, 120);
+  settings.texel_size = 0.05;  // masks only: the solids do not depend on the textures
   const SyntheticSequence sharp(settings);
   settings.exposure.exposure_s = 1.0 / 30.0;
   const SyntheticSequence blurred(settings);

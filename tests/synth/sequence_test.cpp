@@ -18,6 +18,7 @@ namespace {
 
 using fixtures::back_project;
 using fixtures::cached_sequence;
+using fixtures::geometry_settings;
 using fixtures::quantisation_tolerance;
 using fixtures::small_settings;
 
@@ -51,7 +52,7 @@ TEST(SyntheticSequence, SameSeedGivesByteIdenticalImagesAndOtherSeedsDiffer) {
 }
 
 TEST(SyntheticSequence, ImagesHaveTheDocumentedTypesAndEveryPixelHasDepth) {
-  const auto& sequence = cached_sequence(small_settings(SynthScenario::static_scene));
+  const auto& sequence = cached_sequence(geometry_settings(SynthScenario::static_scene));
   const SynthFrame frame = sequence.render(100);
   EXPECT_EQ(frame.colour.type(), CV_8UC3);
   EXPECT_EQ(frame.depth.type(), CV_16UC1);
@@ -65,7 +66,7 @@ TEST(SyntheticSequence, ImagesHaveTheDocumentedTypesAndEveryPixelHasDepth) {
 // on a surface of the scene, within the 16-bit quantisation.
 TEST(SyntheticSequence, BackProjectedDepthLiesOnTheSceneSurfaces) {
   for (const auto scenario : {SynthScenario::static_scene, SynthScenario::dynamic}) {
-    const auto& sequence = cached_sequence(small_settings(scenario));
+    const auto& sequence = cached_sequence(geometry_settings(scenario));
     for (const std::size_t frame : {0U, 250U, 611U, 899U}) {
       const SynthFrame images = sequence.render(frame);
       const double time = sequence.time_of(frame);
@@ -88,7 +89,7 @@ TEST(SyntheticSequence, BackProjectedDepthLiesOnTheSceneSurfaces) {
 
 // A pixel is marked dynamic exactly when what it sees is a moving object's surface.
 TEST(SyntheticSequence, MasksMarkExactlyThePixelsOnMovingObjects) {
-  const auto& sequence = cached_sequence(small_settings(SynthScenario::dynamic));
+  const auto& sequence = cached_sequence(geometry_settings(SynthScenario::dynamic));
   int frames_with_movers = 0;
   for (std::size_t frame = 0; frame < sequence.size(); frame += 45) {
     const SynthFrame images = sequence.render(frame);
@@ -121,7 +122,7 @@ TEST(SyntheticSequence, MasksMarkExactlyThePixelsOnMovingObjects) {
 
 TEST(SyntheticSequence, StaticAndLoopScenariosHaveEmptyMasks) {
   for (const auto scenario : {SynthScenario::static_scene, SynthScenario::loop}) {
-    const auto& sequence = cached_sequence(small_settings(scenario));
+    const auto& sequence = cached_sequence(geometry_settings(scenario));
     EXPECT_FALSE(sequence.scene().has_dynamic_solids());
     for (std::size_t frame = 0; frame < sequence.size(); frame += 150) {
       EXPECT_EQ(cv::countNonZero(sequence.render(frame).mask), 0) << "frame " << frame;
@@ -189,7 +190,7 @@ double reprojection_agreement(const SyntheticSequence& sequence, std::size_t fra
 
 TEST(SyntheticSequence, ConsecutiveFramesAgreeUnderTheCameraToWorldGroundTruth) {
   for (const auto scenario : {SynthScenario::dynamic, SynthScenario::loop}) {
-    const auto& sequence = cached_sequence(small_settings(scenario));
+    const auto& sequence = cached_sequence(geometry_settings(scenario));
     for (const std::size_t frame : {10U, 400U, 780U}) {
       EXPECT_GE(reprojection_agreement(sequence, frame, 1, false), 0.97)
           << to_string(scenario) << " frame " << frame;
@@ -284,7 +285,7 @@ TEST(CrowdScenario, AddsThreePeopleCrossingInFrontOfTheCameraToTheDynamicMovers)
 TEST(SyntheticSequence, ViewsSeeSurfacesAtKinectDistances) {
   for (const auto scenario :
        {SynthScenario::static_scene, SynthScenario::dynamic, SynthScenario::loop}) {
-    const auto& sequence = cached_sequence(small_settings(scenario));
+    const auto& sequence = cached_sequence(geometry_settings(scenario));
     for (std::size_t frame = 0; frame < sequence.size(); frame += 60) {
       const SynthFrame images = sequence.render(frame);
       std::vector<std::uint16_t> depths(images.depth.begin<std::uint16_t>(),

@@ -24,9 +24,19 @@ inline SynthSettings small_settings(SynthScenario scenario, int frames = 900,
   return settings.with_image_size(width, height);
 }
 
-// One sequence per (scenario, frames, seed, width, height), built on first use.
+// For checks of depth, masks and poses only. The geometry does not depend on the textures, and
+// coarse ones build in a small fraction of the time that the default 3-mm texels take (under
+// ASan the texture build was most of such a test's time).
+inline SynthSettings geometry_settings(SynthScenario scenario) {
+  SynthSettings settings = small_settings(scenario);
+  settings.texel_size = 0.05;
+  return settings;
+}
+
+// One sequence per (scenario, frames, seed, width, height, depth noise, texel size), built on
+// first use.
 inline const SyntheticSequence& cached_sequence(const SynthSettings& settings) {
-  using Key = std::tuple<int, int, std::uint64_t, int, int, bool>;
+  using Key = std::tuple<int, int, std::uint64_t, int, int, bool, double>;
   static std::mutex mutex;
   static std::map<Key, std::unique_ptr<SyntheticSequence>> cache;
   const Key key{static_cast<int>(settings.scenario),
@@ -34,7 +44,8 @@ inline const SyntheticSequence& cached_sequence(const SynthSettings& settings) {
                 settings.seed,
                 settings.width,
                 settings.height,
-                settings.depth_noise.enabled};
+                settings.depth_noise.enabled,
+                settings.texel_size};
   const std::lock_guard lock(mutex);
   auto& entry = cache[key];
   if (!entry) {
