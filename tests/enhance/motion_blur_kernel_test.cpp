@@ -14,18 +14,12 @@ namespace {
 
 const PinholeCamera kCamera(500.0, 500.0, 160.0, 120.0, 320, 240);
 
-Vector6d twist(const Eigen::Vector3d& translation, const Eigen::Vector3d& rotation) {
-  Vector6d xi;
-  xi << translation, rotation;
-  return xi;
-}
-
 TEST(MotionBlurKernel, APanAlongXBlursAlongRowsByFocalTimesSpeedOverDepth) {
   // The camera moves 0.5 m/s to the left (points move +x in its frame) for 20 ms, 2 m away:
   // 500 px * 0.5 m/s * 0.02 s / 2 m = 2.5 px.
   const auto kernel =
       motion_blur_kernel(kCamera, {160.0, 120.0}, 2.0,
-                         twist({0.5, 0.0, 0.0}, Eigen::Vector3d::Zero()), 0.02, 32, 100.0);
+                         test::twist({0.5, 0.0, 0.0}, Eigen::Vector3d::Zero()), 0.02, 32, 100.0);
   EXPECT_NEAR(kernel.length_px, 2.5, 0.05);
   EXPECT_NEAR(cv::sum(kernel.psf)[0], 1.0, 1e-5);
   const int centre = kernel.psf.rows / 2;
@@ -39,7 +33,7 @@ TEST(MotionBlurKernel, ARotationBlursByFocalTimesAngle) {
   for (const double depth : {0.5, 5.0}) {
     const auto kernel =
         motion_blur_kernel(kCamera, {160.0, 120.0}, depth,
-                           twist(Eigen::Vector3d::Zero(), {0.0, 1.0, 0.0}), 0.02, 32, 100.0);
+                           test::twist(Eigen::Vector3d::Zero(), {0.0, 1.0, 0.0}), 0.02, 32, 100.0);
     EXPECT_NEAR(kernel.length_px, 10.0, 0.1) << depth;
   }
 }
@@ -47,7 +41,7 @@ TEST(MotionBlurKernel, ARotationBlursByFocalTimesAngle) {
 TEST(MotionBlurKernel, LongPathsAreClippedAboutTheirMiddle) {
   const auto kernel =
       motion_blur_kernel(kCamera, {160.0, 120.0}, 1.0,
-                         twist({2.0, 0.0, 0.0}, Eigen::Vector3d::Zero()), 0.03, 32, 15.0);
+                         test::twist({2.0, 0.0, 0.0}, Eigen::Vector3d::Zero()), 0.03, 32, 15.0);
   EXPECT_NEAR(kernel.length_px, 15.0, 0.2);
   EXPECT_LE(kernel.psf.cols, 15 + 5);
 }
@@ -68,8 +62,8 @@ TEST(MotionBlurKernel, ItsConvolutionMatchesTheBlurOfTheMovingImage) {
   const Eigen::Vector3d velocity(9.0 * depth / (500.0 * exposure),
                                  -4.0 * depth / (500.0 * exposure), 0.0);
   const auto kernel =
-      motion_blur_kernel(kCamera, {160.0, 120.0}, depth, twist(velocity, Eigen::Vector3d::Zero()),
-                         exposure, 32, 100.0);
+      motion_blur_kernel(kCamera, {160.0, 120.0}, depth,
+                         test::twist(velocity, Eigen::Vector3d::Zero()), exposure, 32, 100.0);
   EXPECT_NEAR(kernel.length_px, std::hypot(9.0, 4.0), 0.1);
   const cv::Mat rendered = test::blur_by_translation(sharp, {9.0, -4.0}, 128);
   const cv::Mat predicted = apply_psf(sharp, kernel.psf);

@@ -70,6 +70,35 @@ TEST(MotionDeblurrer, BringsABlurredFrameCloserToTheSharpOne) {
   EXPECT_GT(after, before + 3.0) << "PSNR blurred " << before << " dB, deblurred " << after;
 }
 
+TEST(MotionDeblurrer, RefinedKernelsFollowTheImageWhereThePredictionIsWrong) {
+  // The image moves 10 px along x over the exposure, 2 m away; the prediction turns the
+  // camera the wrong way and too slowly (a streak of about 6 px at 40 degrees to the true one).
+  const cv::Mat sharp = test::textured_image(320, 240, 24);
+  const cv::Mat depth(240, 320, CV_32F, cv::Scalar(2.0F));
+  const cv::Mat blurred = test::blur_by_translation(sharp, {10.0, 0.0});
+  Vector6d predicted = Vector6d::Zero();
+  predicted(3) = -0.4;  // about x: the image moves along y
+  predicted(4) = -0.45;
+  DeblurSettings refining = settings();
+  refining.refine_kernel = true;
+  const auto as_predicted =
+      MotionDeblurrer(kDeblurCamera, settings()).enhance(blurred, depth, predicted);
+  const auto refined = MotionDeblurrer(kDeblurCamera, refining).enhance(blurred, depth, predicted);
+  ASSERT_TRUE(as_predicted.enhanced);
+  ASSERT_TRUE(refined.enhanced);
+  EXPECT_NEAR(refined.longest_kernel_px, 10.0, 1.0);
+  const cv::Rect inside(20, 20, 280, 200);
+  const double before = luminance_psnr(blurred, sharp, inside);
+  EXPECT_LT(luminance_psnr(as_predicted.image, sharp, inside), before);  // the wrong kernel hurts
+  EXPECT_GT(luminance_psnr(refined.image, sharp, inside), before + 3.0);
+  // A sharp frame shows no streak, so nothing refits the velocity and it is left alone, even
+  // past the blur threshold.
+  refining.blur_threshold = 0.0;
+  const auto untouched = MotionDeblurrer(kDeblurCamera, refining).enhance(sharp, depth, predicted);
+  EXPECT_FALSE(untouched.enhanced);
+  EXPECT_EQ(untouched.image.data, sharp.data);
+}
+
 TEST(MotionDeblurrer, EachTileTakesItsOwnDepth) {
   // Near on the left (1 m: 12 px of blur), far on the right (4 m: 3 px).
   const cv::Mat sharp = test::textured_image(320, 240, 23);

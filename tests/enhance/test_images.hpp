@@ -1,11 +1,21 @@
 #pragma once
-// Images for the enhancement tests: a textured scene with structure at every scale (random
-// blobs of several sizes), and motion blur rendered the physical way, by averaging the image
-// shifted along the camera's path over the exposure.
+// Images and motions for the enhancement tests: a textured scene with structure at every scale
+// (random blobs of several sizes), and motion blur rendered the physical way, by averaging the
+// image shifted along the camera's path over the exposure.
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "stillslam/geometry/se3.hpp"
+
 namespace stillslam::test {
+
+// A camera velocity as the kernels take it: translation (m/s) first, then rotation (rad/s).
+inline Vector6d twist(const Eigen::Vector3d& translation, const Eigen::Vector3d& rotation) {
+  Vector6d xi;
+  xi << translation, rotation;
+  return xi;
+}
 
 inline cv::Mat textured_image(int width, int height, unsigned seed) {
   cv::RNG rng(seed);

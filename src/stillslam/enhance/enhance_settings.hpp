@@ -61,6 +61,37 @@ struct MotionTrustSettings {
   int history = 30;               // Enhance.inlierHistory: frames, one second at 30 Hz
 };
 
+// Enhance.refineKernel's two steps: the streak each tile shows (enhance/cepstral_streak) and
+// the velocity refitted to them (enhance/streak_velocity).
+struct StreakSearchSettings {
+  // Directions searched either side of the predicted one. On the oracle's blurred copies
+  // (bench/deblur_oracle, Bonn crowd and 7-Scenes redkitchen at 40 ms) the prediction's
+  // direction was off by a median 28 and 18 degrees, so every direction is searched; a wrong
+  // streak is caught by the velocity refit's residuals.
+  double angle_window_deg = 90.0;
+  // Lengths searched, relative to the predicted one (off by a median 1.8 px on those copies,
+  // where the streaks were 2-16 px).
+  double min_length_ratio = 1.0 / 3.0;
+  double max_length_ratio = 3.0;
+  // Below 3 px the dip merges with the peak the scene's own spectrum makes at the origin.
+  double min_length_px = 3.0;
+  double max_length_px = 31.0;  // DeblurSettings::max_kernel_px
+  // How far below its ring's median the dip must lie, in robust standard deviations of the
+  // ring (1.4826 x MAD). The deepest dip of a sharp Bonn tile was 4.5 or less in 90 % of
+  // tiles; on the blurred copies the matches after deblurring were the same from 4.5 to 5 and
+  // fell at 6.5 (fewer frames refitted) and, on 7-Scenes, at 4 (wrong streaks).
+  double min_dip_sigmas = 5.0;
+};
+
+struct StreakVelocitySettings {
+  // Streaks the refit needs after outliers are dropped: with 3 the six equations overdetermine
+  // the rotation's three unknowns, so one wrong streak shows in the residuals.
+  int min_streaks = 3;
+  // A streak farther than this (pixels) from the refitted velocity's is an outlier: the
+  // cepstral estimates are good to a third of a pixel (median, on the oracle's blurred copies).
+  double max_residual_px = 1.5;
+};
+
 struct DeblurSettings {
   bool enabled = false;  // Enhance.enabled: off until measured on the user's camera
   DeblurMethod method = DeblurMethod::motion;  // Enhance.method: motion or onnx
@@ -88,6 +119,13 @@ struct DeblurSettings {
   double fallback_depth_m = 2.0;
   // Samples of the camera path across the exposure when drawing a kernel.
   int kernel_samples = 32;
+  // Enhance.refineKernel: 1 = the predicted kernels only say where to look: the straight
+  // streaks the tiles themselves show (enhance/cepstral_streak) refit the velocity's rotation
+  // (enhance/streak_velocity), which then draws every tile's kernel; a frame whose streaks do
+  // not agree on one is left as it is.
+  bool refine_kernel = false;
+  StreakSearchSettings streak;  // Enhance.refineMinDip: streak.min_dip_sigmas
+  StreakVelocitySettings streak_velocity;
   BlurMeasureSettings blur_measure;
   MotionTrustSettings trust;
   LearnedDeblurSettings learned;

@@ -30,6 +30,14 @@ struct MotionBlurKernel {
                                                   const Vector6d& velocity, double exposure_s,
                                                   int samples, double max_length_px);
 
+// A straight streak at constant speed: the mid-exposure position at its middle, `extent` the
+// offset from its start to its end (pixels).
+[[nodiscard]] MotionBlurKernel linear_motion_blur_kernel(const Eigen::Vector2d& extent);
+
+// The straight streak that best stands for `kernel`: its length along the PSF's principal axis
+// (the sign is arbitrary: a PSF does not say which way the path ran).
+[[nodiscard]] Eigen::Vector2d kernel_extent(const MotionBlurKernel& kernel);
+
 // Convolves `image` (any type cv::filter2D takes) with `psf` as the camera's motion does.
 [[nodiscard]] cv::Mat apply_psf(const cv::Mat& image, const cv::Mat& psf);
 

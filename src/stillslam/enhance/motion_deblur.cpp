@@ -6,8 +6,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "stillslam/enhance/cepstral_streak.hpp"
 #include "stillslam/enhance/median_depth.hpp"
 #include "stillslam/enhance/motion_blur_kernel.hpp"
+#include "stillslam/enhance/streak_velocity.hpp"
 #include "stillslam/enhance/wiener_deconvolution.hpp"
 
 namespace stillslam {
@@ -61,37 +63,6 @@ DeblurOutcome MotionDeblurrer::enhance(const cv::Mat& image, const cv::Mat& dept
   const double frame_depth = median_depth(depth_m, cv::Rect(0, 0, image.cols, image.rows))
                                  .value_or(settings_.fallback_depth_m);
 
-  // Each tile reaches kBlendMargin pixels into its neighbours, where the two blend: enough to
-  // hide the step between two neighbouring kernels, small enough to cost little.
-  constexpr int kBlendMargin = 8;
-  const int tile_w = (image.cols + settings_.tiles_x - 1) / settings_.tiles_x;
-  const int tile_h = (image.rows + settings_.tiles_y - 1) / settings_.tiles_y;
-  const int margin = std::min({kBlendMargin, tile_w / 2, tile_h / 2});
-  struct TileKernel {
-    cv::Rect area;
-    MotionBlurKernel kernel;
-  };
-  std::vector<TileKernel> tiles;
-  for (int ty = 0; ty < settings_.tiles_y; ++ty) {
-    for (int tx = 0; tx < settings_.tiles_x; ++tx) {
-      const cv::Rect core(tx * tile_w, ty * tile_h, tile_w, tile_h);
-      const cv::Rect area =
-          cv::Rect(core.x - margin, core.y - margin, tile_w + 2 * margin, tile_h + 2 * margin) &
-          cv::Rect(0, 0, image.cols, image.rows);
-      const cv::Rect inside = core & cv::Rect(0, 0, image.cols, image.rows);
-      const double depth = median_depth(depth_m, inside).value_or(frame_depth);
-      const Eigen::Vector2d centre(inside.x + inside.width / 2.0, inside.y + inside.height / 2.0);
-      tiles.push_back(
-          {area, motion_blur_kernel(camera_, centre, depth, *velocity, exposure_s,
-                                    settings_.kernel_samples, settings_.max_kernel_px)});
-      outcome.longest_kernel_px =
-          std::max(outcome.longest_kernel_px, tiles.back().kernel.length_px);
-    }
-  }
-  if (outcome.longest_kernel_px < settings_.min_kernel_px) {
-    return outcome;
-  }
-
   cv::Mat luminance;
   cv::Mat colour_planes[3];
   if (image.channels() == 3) {
@@ -102,6 +73,64 @@ DeblurOutcome MotionDeblurrer::enhance(const cv::Mat& image, const cv::Mat& dept
   } else {
     image.convertTo(luminance, CV_32F);
   }
+  // Each tile reaches kBlendMargin pixels into its neighbours, where the two blend: enough to
+  // hide the step between two neighbouring kernels, small enough to cost little.
+  constexpr int kBlendMargin = 8;
+  const int tile_w = (image.cols + settings_.tiles_x - 1) / settings_.tiles_x;
+  const int tile_h = (image.rows + settings_.tiles_y - 1) / settings_.tiles_y;
+  const int margin = std::min({kBlendMargin, tile_w / 2, tile_h / 2});
+  struct TileKernel {
+    cv::Rect area;           // the core and its blending margin, inside the image
+    Eigen::Vector2d centre;  // the core's centre, where the kernel is drawn
+    double depth;            // the core's median depth
+    MotionBlurKernel kernel;
+  };
+  std::vector<TileKernel> tiles;
+  for (int ty = 0; ty < settings_.tiles_y; ++ty) {
+    for (int tx = 0; tx < settings_.tiles_x; ++tx) {
+      const cv::Rect core(tx * tile_w, ty * tile_h, tile_w, tile_h);
+      const cv::Rect area =
+          cv::Rect(core.x - margin, core.y - margin, tile_w + 2 * margin, tile_h + 2 * margin) &
+          cv::Rect(0, 0, image.cols, image.rows);
+      const cv::Rect inside = core & cv::Rect(0, 0, image.cols, image.rows);
+      tiles.push_back({area,
+                       {inside.x + inside.width / 2.0, inside.y + inside.height / 2.0},
+                       median_depth(depth_m, inside).value_or(frame_depth),
+                       {}});
+    }
+  }
+  const auto draw_kernels = [&](const Vector6d& tile_velocity) {
+    outcome.longest_kernel_px = 0.0;
+    for (TileKernel& tile : tiles) {
+      tile.kernel = motion_blur_kernel(camera_, tile.centre, tile.depth, tile_velocity, exposure_s,
+                                       settings_.kernel_samples, settings_.max_kernel_px);
+      outcome.longest_kernel_px = std::max(outcome.longest_kernel_px, tile.kernel.length_px);
+    }
+  };
+  draw_kernels(*velocity);
+  if (settings_.refine_kernel) {
+    std::vector<StreakObservation> streaks;
+    for (const TileKernel& tile : tiles) {
+      if (tile.kernel.length_px < settings_.min_kernel_px) {
+        continue;
+      }
+      if (const auto streak = find_cepstral_streak(luminance(tile.area), kernel_extent(tile.kernel),
+                                                   settings_.streak)) {
+        streaks.push_back({tile.centre, tile.depth, streak->extent});
+      }
+    }
+    const auto refined = refine_velocity_from_streaks(camera_, streaks, *velocity, exposure_s,
+                                                      settings_.streak_velocity);
+    if (!refined) {
+      outcome.longest_kernel_px = 0.0;
+      return outcome;
+    }
+    draw_kernels(*refined);
+  }
+  if (outcome.longest_kernel_px < settings_.min_kernel_px) {
+    return outcome;
+  }
+
   // The luminance mirrored at the image's borders by the longest kernel's reach, so that every
   // tile is deconvolved with real pixels (or their mirror image at the border) around it.
   int reach = 0;

@@ -63,6 +63,16 @@ std::vector<SettingKey> enhance_setting_keys() {
       "Enhance.minKernelPx", {},
       "a predicted motion blur shorter than this (px) is left alone, >= 0", kNonNegativeReal,
       [](auto& s) -> auto& { return s.enhance.min_kernel_px; }));
+  keys.push_back(flag_key(
+      "Enhance.refineKernel",
+      "1 = each tile's predicted kernel is replaced by the straight streak the tile's cepstrum "
+      "shows near it (tiles without one are left alone); 0 = the predicted kernel (default)",
+      [](auto& s) -> auto& { return s.enhance.refine_kernel; }));
+  keys.push_back(real_key(
+      "Enhance.refineMinDip", {},
+      "Enhance.refineKernel: the cepstral dip a streak needs, in robust standard deviations "
+      "below its ring's median, > 0",
+      kPositive, [](auto& s) -> auto& { return s.enhance.streak.min_dip_sigmas; }));
   keys.push_back(real_key(
       "Enhance.maxKernelPx", {}, "predicted motion blur is clipped to this length (px), > 0",
       kPositive, [](auto& s) -> auto& { return s.enhance.max_kernel_px; }));
