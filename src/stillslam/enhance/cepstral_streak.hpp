@@ -4,10 +4,10 @@
 // d multiplies the image's spectrum by sinc(L w.d / 2), whose zeros repeat every 2 pi / L along
 // d. In the power cepstrum, the inverse transform of log |G|^2, that periodic ripple is a
 // negative peak at the offset L d (Cannon 1976; Rom 1975), while the scene's own, smooth log
-// spectrum stays near the origin. The constant-velocity prediction only says where to look: it
-// gets the direction roughly right but the length and angle of a hand-held camera's blur wrong
-// (bench/deblur_oracle: with its kernels deblurring loses matches that the exposure's own motion
-// wins back).
+// spectrum stays near the origin. The constant-velocity prediction only bounds the search: a
+// hand-held camera's blur differs from it by a median 1-2 px and 15-28 degrees
+// (bench/deblur_oracle), and with its kernels deblurring loses matches that the exposure's own
+// motion wins back.
 #include <optional>
 
 #include <Eigen/Core>
