@@ -19,7 +19,7 @@ namespace stillslam {
 
 struct CepstralStreak {
   Eigen::Vector2d extent;   // start-to-end offset of the streak, pixels (the sign is arbitrary)
-  double dip_sigmas = 0.0;  // the dip below the annulus's median, robust standard deviations
+  double dip_sigmas = 0.0;  // the dip below its ring's median, robust standard deviations
 };
 
 // The power cepstrum of `tile` (CV_32F, one channel), Hann-windowed, as a CV_32F image of the

@@ -63,16 +63,23 @@ DeblurOutcome MotionDeblurrer::enhance(const cv::Mat& image, const cv::Mat& dept
   const double frame_depth = median_depth(depth_m, cv::Rect(0, 0, image.cols, image.rows))
                                  .value_or(settings_.fallback_depth_m);
 
+  // The luminance is split off only once some tile needs it: a blurred frame whose predicted
+  // kernels are all too short returns before (with the predicted kernels alone).
   cv::Mat luminance;
   cv::Mat colour_planes[3];
-  if (image.channels() == 3) {
-    cv::Mat ycrcb;
-    cv::cvtColor(image, ycrcb, cv::COLOR_BGR2YCrCb);
-    cv::split(ycrcb, colour_planes);
-    colour_planes[0].convertTo(luminance, CV_32F);
-  } else {
-    image.convertTo(luminance, CV_32F);
-  }
+  const auto split_luminance = [&] {
+    if (!luminance.empty()) {
+      return;
+    }
+    if (image.channels() == 3) {
+      cv::Mat ycrcb;
+      cv::cvtColor(image, ycrcb, cv::COLOR_BGR2YCrCb);
+      cv::split(ycrcb, colour_planes);
+      colour_planes[0].convertTo(luminance, CV_32F);
+    } else {
+      image.convertTo(luminance, CV_32F);
+    }
+  };
   // Each tile reaches kBlendMargin pixels into its neighbours, where the two blend: enough to
   // hide the step between two neighbouring kernels, small enough to cost little.
   constexpr int kBlendMargin = 8;
@@ -108,7 +115,8 @@ DeblurOutcome MotionDeblurrer::enhance(const cv::Mat& image, const cv::Mat& dept
     }
   };
   draw_kernels(*velocity);
-  if (settings_.refine_kernel) {
+  if (settings_.refine_kernel && outcome.longest_kernel_px >= settings_.min_kernel_px) {
+    split_luminance();
     std::vector<StreakObservation> streaks;
     for (const TileKernel& tile : tiles) {
       if (tile.kernel.length_px < settings_.min_kernel_px) {
@@ -131,6 +139,7 @@ DeblurOutcome MotionDeblurrer::enhance(const cv::Mat& image, const cv::Mat& dept
     return outcome;
   }
 
+  split_luminance();
   // The luminance mirrored at the image's borders by the longest kernel's reach, so that every
   // tile is deconvolved with real pixels (or their mirror image at the border) around it.
   int reach = 0;
