@@ -15,6 +15,11 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Link only the shared libraries a binary uses: OpenCV's imported targets bring opencv_viz (VTK,
+# ~85 more libraries) that nothing here calls, and every process (each test, each CLI run) pays
+# for loading them: an ASan test executable that needs no image codecs started in 0.43 s with
+# them and 0.09 s without.
+add_link_options(LINKER:--as-needed)
 # The CLI lands at build/stillslam, as the README promises.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

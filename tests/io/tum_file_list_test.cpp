@@ -59,7 +59,7 @@ std::vector<std::pair<double, double>> as_stamps(const std::vector<TimestampMatc
   return stamps;
 }
 
-TEST(AssociateTimestamps, GreedyBySmallestDifferenceNotByNearestNeighbour) {
+TEST(TumListAssociation, GreedyBySmallestDifferenceNotByNearestNeighbour) {
   // 1.02 is closer to 1.015 than 1.00 is, so 1.00 stays unmatched.
   const auto matches = associate_timestamps({1.00, 1.02}, {1.015}, 0.0, 0.02);
   ASSERT_EQ(matches.size(), 1U);
@@ -67,24 +67,24 @@ TEST(AssociateTimestamps, GreedyBySmallestDifferenceNotByNearestNeighbour) {
   EXPECT_EQ(matches[0].second, 0U);
 }
 
-TEST(AssociateTimestamps, DifferenceMustBeStrictlyBelowTheMaximum) {
+TEST(TumListAssociation, DifferenceMustBeStrictlyBelowTheMaximum) {
   EXPECT_TRUE(associate_timestamps({1.0}, {1.5}, 0.0, 0.5).empty());
   EXPECT_EQ(associate_timestamps({1.0}, {1.25}, 0.0, 0.5).size(), 1U);
 }
 
-TEST(AssociateTimestamps, TiesGoToTheSmallerFirstStampAsPythonSortsTuples) {
+TEST(TumListAssociation, TiesGoToTheSmallerFirstStampAsPythonSortsTuples) {
   const auto matches = associate_timestamps({1.0, 2.0}, {1.5}, 0.0, 1.0);
   ASSERT_EQ(matches.size(), 1U);
   EXPECT_EQ(matches[0].first, 0U);
 }
 
-TEST(AssociateTimestamps, OffsetShiftsTheSecondList) {
+TEST(TumListAssociation, OffsetShiftsTheSecondList) {
   const auto matches = associate_timestamps({10.0}, {9.0}, 1.0, 0.02);
   ASSERT_EQ(matches.size(), 1U);
   EXPECT_TRUE(associate_timestamps({10.0}, {9.0}, 0.0, 0.02).empty());
 }
 
-TEST(AssociateTimestamps, EachStampIsUsedOnceAndResultIsSortedByFirstStamp) {
+TEST(TumListAssociation, EachStampIsUsedOnceAndResultIsSortedByFirstStamp) {
   const std::vector<double> first{3.0, 1.0, 2.0};
   const std::vector<double> second{2.004, 1.001, 3.009, 3.002};
   const auto matches = associate_timestamps(first, second, 0.0, 0.02);
@@ -93,7 +93,7 @@ TEST(AssociateTimestamps, EachStampIsUsedOnceAndResultIsSortedByFirstStamp) {
       ::testing::ElementsAre(std::pair{1.0, 1.001}, std::pair{2.0, 2.004}, std::pair{3.0, 3.002}));
 }
 
-TEST(AssociateTimestamps, AgreesWithTheLiteralAssociatePyOnRandomStreams) {
+TEST(TumListAssociation, AgreesWithTheLiteralAssociatePyOnRandomStreams) {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> jitter(-0.004, 0.004);
   std::bernoulli_distribution drop(0.1);
@@ -117,7 +117,7 @@ TEST(AssociateTimestamps, AgreesWithTheLiteralAssociatePyOnRandomStreams) {
   }
 }
 
-TEST(AssociateTimestamps, FullFreiburg1DeskListsGiveAssociatePysCounts) {
+TEST(TumListAssociation, FullFreiburg1DeskListsGiveAssociatePysCounts) {
   STILLSLAM_REQUIRE_SHARED(folder, "data/tum/rgbd_dataset_freiburg1_desk_9frames");
   std::vector<double> rgb;
   std::vector<double> depth;
