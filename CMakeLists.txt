@@ -20,6 +20,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # for loading them: an ASan test executable that needs no image codecs started in 0.43 s with
 # them and 0.09 s without.
 add_link_options(LINKER:--as-needed)
+# LLVM's lld where the compiler takes it (Debian's lld, installed by install_dependencies.sh): it
+# links a 100 MB ASan test executable in 1.0 s where GNU ld takes 3.3 s, and a warm build is
+# mostly links.
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-fuse-ld=lld" STILLSLAM_HAVE_LLD)
+if(STILLSLAM_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
 # The CLI lands at build/stillslam, as the README promises.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

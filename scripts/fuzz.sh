@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (fuzz/, build-fuzz/) and runs each for its share of SECONDS
-# (default 600). Prints per target the executions and whether anything was found; exits 1 when a
+# Builds the libFuzzer targets (fuzz/, build-fuzz/) and runs them for SECONDS of wall-clock time
+# (default 600), as many at a time as there are cores (STILLSLAM_JOBS), each for its share. Prints per target the executions and whether anything was found; exits 1 when a
 # target found a crash, a hang, a leak or a sanitizer report (the inputs land in
 # build-fuzz/findings/<target>/), 2 for a usage or build problem.
 #
@@ -17,7 +17,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-600}"
 if ! [[ "$seconds" =~ ^[0-9]+$ ]] || ((seconds < 1)); then
-  echo "usage: scripts/fuzz.sh [SECONDS]   (total fuzzing time, shared by the targets)" >&2
+  echo "usage: scripts/fuzz.sh [SECONDS]   (wall-clock fuzzing time, shared by the targets)" >&2
   exit 2
 fi
 jobs="${STILLSLAM_JOBS:-$(nproc)}"
@@ -83,35 +83,59 @@ else
   echo "fuzz.sh: no ../shared; hand-made seeds from fuzz/corpus/ only"
 fi
 
-share=$((seconds / ${#targets[@]}))
+# The targets run $jobs at a time, one core each, so SECONDS is the wall-clock time of the pass
+# and each target gets SECONDS x jobs / targets of it.
+share=$((seconds * jobs / ${#targets[@]}))
 ((share >= 1)) || share=1
-found=0
-summary=()
-for target in "${targets[@]}"; do
-  corpus="$build/corpus/$target"
-  findings="$build/findings/$target"
+logs="$build/logs"
+mkdir -p "$logs"
+rm -f "$logs"/*.summary
+
+# TARGET: fuzzes it for its share and writes its summary line to $logs/TARGET.summary; returns 1
+# when it found something.
+fuzz_target() {
+  local target="$1"
+  local corpus="$build/corpus/$target" findings="$build/findings/$target" log="$logs/$target.log"
   rm -rf "$findings"
   mkdir -p "$corpus" "$findings"
-  log="$build/logs/$target.log"
-  mkdir -p "$(dirname "$log")"
   # -timeout: an input that takes 10 s is a hang; -rss_limit_mb: one that needs 2 GB is a bug.
   # The YAML targets get a dictionary of the parser's markers and tags (fuzz/yaml.dict).
-  dictionary=()
+  local dictionary=()
   [[ "$target" == settings || "$target" == euroc_camera ]] && dictionary=(-dict="$root/fuzz/yaml.dict")
-  status=0
+  local status=0
   "$build/${target}_fuzzer" "$corpus" "$seeds/$target" "$root/fuzz/corpus/$target" "${dictionary[@]}" \
     -max_total_time="$share" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$findings/" >"$log" 2>&1 || status=$?
+  local executions artifacts
   executions="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)"
   artifacts="$(find "$findings" -type f | wc -l)"
   if ((status != 0 || artifacts > 0)); then
-    found=1
-    summary+=("$(printf '%-20s %10s executions  FOUND (exit %d, %d inputs in %s; log %s)' \
-      "$target" "${executions:-?}" "$status" "$artifacts" "$findings" "$log")")
-  else
-    summary+=("$(printf '%-20s %10s executions  nothing found' "$target" "${executions:-?}")")
+    printf '%-20s %10s executions  FOUND (exit %d, %d inputs in %s; log %s)\n' \
+      "$target" "${executions:-?}" "$status" "$artifacts" "$findings" "$log" >"$logs/$target.summary"
+    return 1
   fi
+  printf '%-20s %10s executions  nothing found\n' "$target" "${executions:-?}" >"$logs/$target.summary"
+}
+
+running=0
+for target in "${targets[@]}"; do
+  if ((running >= jobs)); then
+    wait -n || true
+    running=$((running - 1))
+  fi
+  fuzz_target "$target" &
+  running=$((running + 1))
 done
-echo "fuzz.sh: ${#targets[@]} targets, ${share} s each"
-printf '%s\n' "${summary[@]}"
+wait || true
+found=0
+echo "fuzz.sh: ${#targets[@]} targets, ${share} s each, ${jobs} at a time"
+for target in "${targets[@]}"; do
+  if [[ ! -f "$logs/$target.summary" ]]; then
+    printf '%-20s ended without a summary (log %s)\n' "$target" "$logs/$target.log"
+    found=1
+    continue
+  fi
+  cat "$logs/$target.summary"
+  grep -q "FOUND" "$logs/$target.summary" && found=1
+done
 exit "$found"

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build ccache pkg-config git curl ca-certificates
+  build-essential cmake ninja-build ccache lld pkg-config git curl ca-certificates
   libopencv-dev libopencv-contrib-dev
   libeigen3-dev libceres-dev
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev

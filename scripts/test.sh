@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole test suite: unit tests under ASan + UBSan, a 90-second pass of the parsers' fuzzers,
+# The whole test suite: unit tests under ASan + UBSan, a 45-second pass of the parsers' fuzzers,
 # the integration tests on the release build (whole-system runs are too slow under the
 # sanitizers), and the tests that exercise threads (real-time mapping, the detection thread,
 # background global BA, the prefetcher, termination signals) under ThreadSanitizer with 0 reports
@@ -14,9 +14,13 @@
 # compiler cache on 2 cores). A CI run must end within 90 minutes, so when the steps before it
 # have already taken STILLSLAM_TSAN_LATEST_START_S seconds (55 min by default: a cold cache for
 # every build) it is skipped with a message saying so; with a warm cache it always runs.
+#
+# Each step's end is logged with the seconds since the start ("test.sh: [412 s] ..."), so a slow
+# run shows where its time went.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_dependencies.sh"
+done_step() { echo "test.sh: [${SECONDS} s] $*"; }
 
 # BUILD_DIR CTEST_ARGS...: the tests without ../shared, then the ones that skipped, with it.
 fresh_then_shared() {
@@ -29,16 +33,21 @@ fresh_then_shared() {
 }
 
 "$root/scripts/build.sh" sanitize
+done_step "ASan + UBSan build"
 (
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
   fresh_then_shared "$root/build-sanitize" -L unit
 )
+done_step "unit tests under ASan + UBSan passed"
 
 # A short pass of every parser's fuzzer (scripts/fuzz.sh SECONDS runs a longer one).
-"$root/scripts/fuzz.sh" 90
+"$root/scripts/fuzz.sh" 45
+done_step "fuzzers found nothing"
 
 STILLSLAM_TEST_LABELS=integration "$root/scripts/build.sh" release
+done_step "release build"
 fresh_then_shared "$root/build" -L integration
+done_step "integration tests passed"
 
 # ThreadSanitizer: only the library and the `threads`-labelled tests are built (build-tsan/); the
 # first report fails the test that made it.
@@ -50,5 +59,7 @@ if ((SECONDS > latest_start)); then
   exit 0
 fi
 "$root/scripts/build.sh" tsan
+done_step "ThreadSanitizer build"
 TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/tsan_suppressions.txt" \
   ctest --test-dir "$root/build-tsan" -L threads --output-on-failure -j 2
+done_step "tests under ThreadSanitizer passed"
