@@ -1,4 +1,4 @@
-stillslam_add_test(eval_tests unit association_test.cpp error_statistics_test.cpp
+stillslam_add_test(eval_tests unit timestamp_index_test.cpp error_statistics_test.cpp
                    alignment_test.cpp ate_test.cpp rpe_test.cpp evaluation_json_test.cpp
                    tum_reference_test.cpp eval_command_test.cpp
                    trajectory_consistency_test.cpp keypoint_errors_test.cpp)

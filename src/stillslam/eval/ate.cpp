@@ -3,8 +3,8 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "stillslam/eval/association.hpp"
 #include "stillslam/eval/timestamp_index.hpp"
+#include "stillslam/io/tum_file_list.hpp"
 #include "stillslam/util/error.hpp"
 
 namespace stillslam {
@@ -15,7 +15,7 @@ AteResult compute_ate(const Trajectory& ground_truth, const Trajectory& estimate
   const auto gt_stamps = timestamps_of(gt);
   const auto est_stamps = timestamps_of(est);
   const auto matches =
-      associate_timestamps(gt_stamps, est_stamps, {options.offset, options.max_difference});
+      associate_timestamps(gt_stamps, est_stamps, options.offset, options.max_difference);
   if (matches.size() < 2) {
     throw Error("ATE: only " + std::to_string(matches.size()) +
                 " pose pairs associate within max difference " +

@@ -33,7 +33,9 @@ struct TimestampMatch {
 
 // TUM's associate.py: every pair with |a - (b + offset)| < max_difference is a candidate; the
 // candidates are taken greedily in order of (difference, a, b), each stamp used at most once,
-// and the matches are returned sorted by the first list's stamp.
+// and the matches are returned sorted by the first list's stamp. The lists need not be sorted.
+// Pairs colour with depth frames here, and ground truth with estimates for the ATE
+// (eval/ate.cpp), as the TUM tools do both.
 std::vector<TimestampMatch> associate_timestamps(const std::vector<double>& first,
                                                  const std::vector<double>& second, double offset,
                                                  double max_difference);

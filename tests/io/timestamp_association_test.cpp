@@ -1,11 +1,10 @@
-#include "stillslam/eval/association.hpp"
-
+// associate_timestamps() case by case, as associate.py decides them (tum_file_list_test.cpp
+// compares it with a literal associate.py on random streams).
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "stillslam/eval/timestamp_index.hpp"
-#include "stillslam/util/error.hpp"
+#include "stillslam/io/tum_file_list.hpp"
 
 namespace stillslam {
 namespace {
@@ -24,15 +23,15 @@ Pairs as_pairs(const std::vector<TimestampMatch>& matches) {
 TEST(AssociateTimestamps, MatchesEachStampToItsClosestPartner) {
   const std::vector<double> first{1.0, 2.0, 3.0};
   const std::vector<double> second{0.9375, 2.0625, 2.9375, 5.0};
-  EXPECT_EQ(as_pairs(associate_timestamps(first, second, {0.0, 0.125})),
+  EXPECT_EQ(as_pairs(associate_timestamps(first, second, 0.0, 0.125)),
             (Pairs{{0, 0}, {1, 1}, {2, 2}}));
 }
 
 TEST(AssociateTimestamps, MaxDifferenceIsAStrictBound) {
   const std::vector<double> first{1.0};
-  EXPECT_TRUE(associate_timestamps(first, std::vector<double>{1.5}, {0.0, 0.5}).empty());
-  EXPECT_TRUE(associate_timestamps(first, std::vector<double>{0.5}, {0.0, 0.5}).empty());
-  EXPECT_EQ(as_pairs(associate_timestamps(first, std::vector<double>{1.4375}, {0.0, 0.5})),
+  EXPECT_TRUE(associate_timestamps(first, std::vector<double>{1.5}, 0.0, 0.5).empty());
+  EXPECT_TRUE(associate_timestamps(first, std::vector<double>{0.5}, 0.0, 0.5).empty());
+  EXPECT_EQ(as_pairs(associate_timestamps(first, std::vector<double>{1.4375}, 0.0, 0.5)),
             (Pairs{{0, 0}}));
 }
 
@@ -40,13 +39,13 @@ TEST(AssociateTimestamps, EqualDifferencesGoToTheSmallerFirstStamp) {
   // (0.5, 1.0, 1.5) sorts before (0.5, 2.0, 1.5), as Python sorts the tuples.
   const std::vector<double> first{1.0, 2.0};
   const std::vector<double> second{1.5};
-  EXPECT_EQ(as_pairs(associate_timestamps(first, second, {0.0, 1.0})), (Pairs{{0, 0}}));
+  EXPECT_EQ(as_pairs(associate_timestamps(first, second, 0.0, 1.0)), (Pairs{{0, 0}}));
 }
 
 TEST(AssociateTimestamps, EqualDifferencesWithTheSameFirstStampGoToTheSmallerSecondStamp) {
   const std::vector<double> first{1.0};
   const std::vector<double> second{0.5, 1.5};
-  EXPECT_EQ(as_pairs(associate_timestamps(first, second, {0.0, 1.0})), (Pairs{{0, 0}}));
+  EXPECT_EQ(as_pairs(associate_timestamps(first, second, 0.0, 1.0)), (Pairs{{0, 0}}));
 }
 
 TEST(AssociateTimestamps, IsGreedyOnTheSmallestDifferenceNotAMaximumMatching) {
@@ -54,7 +53,7 @@ TEST(AssociateTimestamps, IsGreedyOnTheSmallestDifferenceNotAMaximumMatching) {
   // 0.0 <-> 0.625 and 1.0 <-> 1.625 (both 0.625) would pair everything.
   const std::vector<double> first{0.0, 1.0};
   const std::vector<double> second{0.625, 1.625};
-  EXPECT_EQ(as_pairs(associate_timestamps(first, second, {0.0, 1.0})), (Pairs{{1, 0}}));
+  EXPECT_EQ(as_pairs(associate_timestamps(first, second, 0.0, 1.0)), (Pairs{{1, 0}}));
 }
 
 TEST(AssociateTimestamps, UsesEachStampAtMostOnceAndSortsByFirstStamp) {
@@ -62,37 +61,14 @@ TEST(AssociateTimestamps, UsesEachStampAtMostOnceAndSortsByFirstStamp) {
   const std::vector<double> second{1.125, 1.6875};
   // Candidates by difference: (1.75,1.6875) 0.0625, (1.5,1.6875) 0.1875 blocked,
   // (1.0,1.125) = (1.25,1.125) = 0.125 -> smaller first stamp wins.
-  EXPECT_EQ(as_pairs(associate_timestamps(first, second, {0.0, 0.25})), (Pairs{{0, 0}, {3, 1}}));
+  EXPECT_EQ(as_pairs(associate_timestamps(first, second, 0.0, 0.25)), (Pairs{{0, 0}, {3, 1}}));
 }
 
 TEST(AssociateTimestamps, OffsetIsAddedToTheSecondStamps) {
   const std::vector<double> first{10.0, 11.0};
   const std::vector<double> second{0.0, 1.0};
-  EXPECT_TRUE(associate_timestamps(first, second, {0.0, 0.02}).empty());
-  EXPECT_EQ(as_pairs(associate_timestamps(first, second, {10.0, 0.02})), (Pairs{{0, 0}, {1, 1}}));
-}
-
-TEST(AssociateTimestamps, RejectsUnsortedOrDuplicateStamps) {
-  const std::vector<double> sorted{1.0, 2.0};
-  EXPECT_THROW(associate_timestamps(std::vector<double>{2.0, 1.0}, sorted, {}), Error);
-  EXPECT_THROW(associate_timestamps(sorted, std::vector<double>{1.0, 1.0}, {}), Error);
-}
-
-TEST(IndexByTimestamp, SortsAndKeepsTheLastPoseOfADuplicatedStamp) {
-  const auto pose_at = [](double x) {
-    return SE3(Eigen::Quaterniond::Identity(), Eigen::Vector3d(x, 0.0, 0.0));
-  };
-  const Trajectory trajectory{{2.0, pose_at(20.0)},
-                              {1.0, pose_at(10.0)},
-                              {2.0, pose_at(21.0)},
-                              {0.5, pose_at(5.0)},
-                              {2.0, pose_at(22.0)}};
-  const Trajectory indexed = index_by_timestamp(trajectory);
-  ASSERT_EQ(indexed.size(), 3U);
-  EXPECT_EQ(indexed[0].timestamp, 0.5);
-  EXPECT_EQ(indexed[1].timestamp, 1.0);
-  EXPECT_EQ(indexed[2].timestamp, 2.0);
-  EXPECT_EQ(indexed[2].pose.translation().x(), 22.0);
+  EXPECT_TRUE(associate_timestamps(first, second, 0.0, 0.02).empty());
+  EXPECT_EQ(as_pairs(associate_timestamps(first, second, 10.0, 0.02)), (Pairs{{0, 0}, {1, 1}}));
 }
 
 }  // namespace
