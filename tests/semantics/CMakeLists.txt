@@ -14,4 +14,5 @@ stillslam_add_test(semantics_tests unit
   portrait_segmenter_test.cpp
   sha256_test.cpp
   support_plane_test.cpp
+  vectorised_sigmoid_test.cpp
   THREADS "ThreadedDetection.*")

@@ -17,4 +17,5 @@ target_sources(stillslam PRIVATE
   portrait_segmenter.cpp
   sha256.cpp
   support_plane.cpp
+  vectorised_sigmoid.cpp
   depth_segments.cpp)

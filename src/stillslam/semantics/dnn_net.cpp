@@ -2,12 +2,14 @@
 
 #include <string>
 
+#include "stillslam/semantics/vectorised_sigmoid.hpp"
 #include "stillslam/util/error.hpp"
 
 namespace stillslam {
 
 cv::dnn::Net read_cpu_net(const std::filesystem::path& network,
                           const std::filesystem::path& darknet_config) {
+  register_vectorised_sigmoid();
   cv::dnn::Net net;
   try {
     net = darknet_config.empty()
