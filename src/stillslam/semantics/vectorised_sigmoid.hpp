@@ -3,7 +3,7 @@
 //
 // Why: OpenCV 4.6's own Sigmoid layer calls the scalar expf once per element, and the YOLOX
 // detectors apply SiLU (Sigmoid, then Mul) after nearly every convolution: `perf` put expf at
-// 20 % of yolox_nano's forward time on one thread. The README's detector table has the times.
+// 20 % of yolox_nano's forward time on one thread. The README has the measured times.
 namespace stillslam {
 
 // Registers the layer for the type "Sigmoid" in cv::dnn's layer factory, in place of the built-in
