@@ -371,9 +371,9 @@ void BM_CarriedDetections(benchmark::State& state) {
       motion.newest_from_previous =
           *newest.ground_truth_pose * previous.ground_truth_pose->inverse();
     }
-    std::vector<Detection> carried =
-        carrier->carry(found, frame.image.timestamp, motion, frame.image.grey.size());
-    recut_from_depth(carried, frame.image.depth, frame.image.grey.size(), f.settings.masks);
+    const std::vector<Detection> carried =
+        carrier->carry_recut(found, frame.image.timestamp, motion, frame.image.grey.size(),
+                             frame.image.depth, f.settings.masks);
     carried_objects += carried.size();
     benchmark::DoNotOptimize(carried.data());
   });

@@ -244,6 +244,59 @@ TEST(CarriedDetections, TheCarriedBoxGetsItsMaskFromTheCurrentDepth) {
   EXPECT_EQ(pixel_iou(full_image_mask(without_depth[0]), before), 1.0);
 }
 
+TEST(CarriedDetections, CarryRecutGivesWhatCarryThenRecutGive) {
+  // Two people: one walking (own motion spanned) whose current depth gives its mask again, and
+  // one whose box has no depth now (the warped mask must stay); and a chair.
+  const FlatObject walker;
+  FlatObject out_of_range;
+  out_of_range.centre = {-0.6, 0.1, 2.5};
+  const SE3 current_from_newest(so3_exp(Eigen::Vector3d(0.0, -0.03, 0.0)),
+                                Eigen::Vector3d(-0.05, 0.0, 0.0));
+  const cv::Mat walker_before = render(walker, SE3());
+  const cv::Mat other_before = render(out_of_range, SE3());
+  Detection walking = detection_of(walker_before);
+  Detection previous_walking = walking;
+  previous_walking.box.x -= 10.0F;
+  previous_walking.mask_roi = pixel_rect(previous_walking.box, kImage);
+  Detection other = detection_of(other_before);
+  Detection chair = other;
+  chair.class_id = 56;
+  chair.class_name = "chair";
+
+  FrameDetections found = carried_from(walking, depth_of(walker_before, 2.0), 1.0);
+  found.newest.detections.push_back(other);
+  found.newest.detections.push_back(chair);
+  found.previous.detections = {previous_walking};
+  found.previous.timestamp = 0.9;
+  found.has_previous = true;
+  fill_object_depths(found.newest);
+  const CarriedCameraMotion motion{current_from_newest, SE3()};
+
+  cv::Mat now = depth_of(render(walker, current_from_newest), 2.0);
+  const cv::Mat other_now = render(out_of_range, current_from_newest);
+  cv::Rect hole = cv::boundingRect(other_now);
+  hole = cv::Rect(hole.x - 40, hole.y - 40, hole.width + 80, hole.height + 80) &
+         cv::Rect(cv::Point(), kImage);
+  now(hole).setTo(0.0F);
+
+  std::vector<Detection> expected = carrier().carry(found, 1.1, motion, kImage);
+  recut_from_depth(expected, now, kImage, InstanceMaskSettings{});
+  const std::vector<Detection> carried =
+      carrier().carry_recut(found, 1.1, motion, kImage, now, InstanceMaskSettings{});
+  ASSERT_EQ(carried.size(), 3U);
+  ASSERT_EQ(expected.size(), carried.size());
+  for (std::size_t i = 0; i < carried.size(); ++i) {
+    EXPECT_EQ(carried[i].box, expected[i].box) << i;
+    EXPECT_EQ(carried[i].mask_roi, expected[i].mask_roi) << i;
+    ASSERT_TRUE(carried[i].has_mask()) << i;
+    EXPECT_EQ(cv::countNonZero(full_image_mask(carried[i]) != full_image_mask(expected[i])), 0)
+        << i;
+  }
+  // The test takes both ways: one mask re-cut from the depth, the others warped.
+  EXPECT_GT(pixel_iou(full_image_mask(carried[0]), render(walker, current_from_newest)), 0.8);
+  EXPECT_GT(pixel_iou(full_image_mask(carried[1]), other_now), 0.8);
+}
+
 TEST(CarriedDetections, APersonTheDetectorLostIsMissedAndOneItFoundIsNot) {
   const cv::Mat before = render(FlatObject{}, SE3());
   DetectedFrame earlier;

@@ -19,6 +19,13 @@ cv::Point2d centre_of(const cv::Rect2f& box) {
   return {box.x + box.width / 2.0, box.y + box.height / 2.0};
 }
 
+// The detection without its mask: what warping needs when only the box is wanted.
+Detection box_only(const Detection& detection) {
+  Detection box = detection;
+  box.mask.release();
+  return box;
+}
+
 // The detection of the same object in `previous`, seen through `newest_from_previous`.
 const Detection* same_object(const Detection& detection, const std::vector<Detection>& previous,
                              const cv::Matx33d& newest_from_previous, cv::Size image_size) {
@@ -28,10 +35,8 @@ const Detection* same_object(const Detection& detection, const std::vector<Detec
     if (candidate.class_id != detection.class_id) {
       continue;
     }
-    Detection box_only = candidate;
-    box_only.mask.release();
     const float overlap = intersection_over_union(
-        warp_detection(box_only, newest_from_previous, image_size).box, detection.box);
+        warp_detection(box_only(candidate), newest_from_previous, image_size).box, detection.box);
     if (overlap > best) {
       best = overlap;
       match = &candidate;
@@ -108,43 +113,86 @@ bool DetectionCarrier::expired(double source_time, double time) const {
   return (time - source_time) * 1000.0 > max_age_ms_;
 }
 
-std::vector<Detection> DetectionCarrier::carry(const FrameDetections& found, double time,
-                                               const CarriedCameraMotion& motion,
-                                               cv::Size image_size) const {
-  const DetectedFrame& newest = found.newest;
-  if (expired(newest.timestamp, time)) {
-    return {};
-  }
+DetectionCarrier::Motions DetectionCarrier::motions_of(const FrameDetections& found,
+                                                       const CarriedCameraMotion& motion) {
   // Both camera motions or neither: half of them would leave the other half's share of the
   // image motion unexplained.
   const bool camera_known = motion.current_from_newest && motion.newest_from_previous;
-  const SE3 current_from_newest = camera_known ? *motion.current_from_newest : SE3();
-  const SE3 newest_from_previous = camera_known ? *motion.newest_from_previous : SE3();
-  const double interval = newest.timestamp - found.previous.timestamp;
+  return {camera_known ? *motion.current_from_newest : SE3(),
+          camera_known ? *motion.newest_from_previous : SE3(),
+          found.newest.timestamp - found.previous.timestamp};
+}
+
+Detection DetectionCarrier::carry_one(const FrameDetections& found, std::size_t i, double time,
+                                      const Motions& motions, cv::Size image_size,
+                                      bool with_mask) const {
+  const DetectedFrame& newest = found.newest;
+  const Detection& detection = newest.detections[i];
+  const Detection source = with_mask ? detection : box_only(detection);
+  const std::optional<float> depth = newest.object_depth_of(i);
+  const cv::Matx33d by_camera = plane_homography(camera_, motions.current_from_newest, depth);
+  const Detection* match = nullptr;
+  cv::Matx33d camera_part = cv::Matx33d::eye();
+  if (found.has_previous && motions.interval > 0.0 && moves_by_itself_(detection)) {
+    camera_part = plane_homography(camera_, motions.newest_from_previous, depth);
+    match = same_object(detection, found.previous.detections, camera_part, image_size);
+  }
+  if (match == nullptr) {
+    return warp_detection(source, by_camera, image_size);
+  }
+  // The object's own image motion: where it is, less where the camera alone took it.
+  const cv::Point2d own = centre_of(detection.box) - apply(camera_part, centre_of(match->box));
+  const double scale = (time - newest.timestamp) / motions.interval;
+  const cv::Matx33d shift(1, 0, scale * own.x, 0, 1, scale * own.y, 0, 0, 1);
+  // Extrapolated from two noisy boxes, the own motion is a guess: the mask goes where it says,
+  // the box spans both where it says and where the camera alone puts the object (only that
+  // box is needed of the camera-only warp).
+  const cv::Rect2f camera_box = warp_detection(box_only(detection), by_camera, image_size).box;
+  return span_both(warp_detection(source, shift * by_camera, image_size), camera_box, image_size);
+}
+
+std::vector<Detection> DetectionCarrier::carry(const FrameDetections& found, double time,
+                                               const CarriedCameraMotion& motion,
+                                               cv::Size image_size) const {
+  if (expired(found.newest.timestamp, time)) {
+    return {};
+  }
+  const Motions motions = motions_of(found, motion);
   std::vector<Detection> carried;
-  carried.reserve(newest.detections.size());
-  for (std::size_t i = 0; i < newest.detections.size(); ++i) {
-    const Detection& detection = newest.detections[i];
-    const std::optional<float> depth = newest.object_depth_of(i);
-    const cv::Matx33d by_camera = plane_homography(camera_, current_from_newest, depth);
-    Detection moved = warp_detection(detection, by_camera, image_size);
-    if (found.has_previous && interval > 0.0 && moves_by_itself_(detection)) {
-      const cv::Matx33d camera_part = plane_homography(camera_, newest_from_previous, depth);
-      if (const Detection* match =
-              same_object(detection, found.previous.detections, camera_part, image_size)) {
-        // The object's own image motion: where it is, less where the camera alone took it.
-        const cv::Point2d own =
-            centre_of(detection.box) - apply(camera_part, centre_of(match->box));
-        const double scale = (time - newest.timestamp) / interval;
-        const cv::Matx33d shift(1, 0, scale * own.x, 0, 1, scale * own.y, 0, 0, 1);
-        // Extrapolated from two noisy boxes, the own motion is a guess: the mask goes where it
-        // says, the box spans both where it says and where the camera alone puts the object.
-        moved = span_both(warp_detection(detection, shift * by_camera, image_size), moved.box,
-                          image_size);
-      }
-    }
+  carried.reserve(found.newest.detections.size());
+  for (std::size_t i = 0; i < found.newest.detections.size(); ++i) {
+    Detection moved = carry_one(found, i, time, motions, image_size, true);
     if (!moved.box.empty()) {
       carried.push_back(std::move(moved));
+    }
+  }
+  return carried;
+}
+
+std::vector<Detection> DetectionCarrier::carry_recut(const FrameDetections& found, double time,
+                                                     const CarriedCameraMotion& motion,
+                                                     cv::Size image_size, const cv::Mat& depth,
+                                                     const InstanceMaskSettings& masks) const {
+  if (!masks.depth_masks || depth.empty()) {
+    return carry(found, time, motion, image_size);  // nothing re-cuts: every mask is warped
+  }
+  if (expired(found.newest.timestamp, time)) {
+    return {};
+  }
+  const Motions motions = motions_of(found, motion);
+  std::vector<Detection> carried;
+  std::vector<std::size_t> sources;
+  for (std::size_t i = 0; i < found.newest.detections.size(); ++i) {
+    Detection moved = carry_one(found, i, time, motions, image_size, false);
+    if (!moved.box.empty()) {
+      carried.push_back(std::move(moved));
+      sources.push_back(i);
+    }
+  }
+  recut_from_depth(carried, depth, image_size, masks);
+  for (std::size_t k = 0; k < carried.size(); ++k) {
+    if (!carried[k].has_mask() && found.newest.detections[sources[k]].has_mask()) {
+      carried[k] = carry_one(found, sources[k], time, motions, image_size, true);
     }
   }
   return carried;

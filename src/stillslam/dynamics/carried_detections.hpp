@@ -64,6 +64,15 @@ class DetectionCarrier {
                                              const CarriedCameraMotion& motion,
                                              cv::Size image_size) const;
 
+  // carry() followed by recut_from_depth(), without warping the masks that the re-cut
+  // replaces: a mask is warped only for a box whose current depth gives none. The same
+  // detections as the two calls, at a fraction of the cost (the real-time path of every frame
+  // the detector has not reached).
+  [[nodiscard]] std::vector<Detection> carry_recut(const FrameDetections& found, double time,
+                                                   const CarriedCameraMotion& motion,
+                                                   cv::Size image_size, const cv::Mat& depth,
+                                                   const InstanceMaskSettings& masks) const;
+
   [[nodiscard]] bool expired(double source_time, double time) const;
 
   // The objects that move by themselves among `earlier`'s detections which none of `current`
@@ -81,6 +90,17 @@ class DetectionCarrier {
                                            cv::Size image_size) const;
 
  private:
+  struct Motions {
+    SE3 current_from_newest;
+    SE3 newest_from_previous;
+    double interval = 0.0;  // seconds between the previous and the newest detections
+  };
+  static Motions motions_of(const FrameDetections& found, const CarriedCameraMotion& motion);
+  // found.newest.detections[i] carried to `time`; its mask warped too when `with_mask`.
+  [[nodiscard]] Detection carry_one(const FrameDetections& found, std::size_t i, double time,
+                                    const Motions& motions, cv::Size image_size,
+                                    bool with_mask) const;
+
   PinholeCamera camera_;
   double max_age_ms_;
   std::function<bool(const Detection&)> moves_by_itself_;

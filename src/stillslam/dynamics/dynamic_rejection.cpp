@@ -38,7 +38,7 @@ void DynamicRejection::record_pose(double timestamp, const std::optional<SE3>& p
 
 std::vector<Detection> DynamicRejection::carried(const FrameDetections& found, double time,
                                                  const std::optional<SE3>& predicted_pose_cw,
-                                                 cv::Size image_size) const {
+                                                 const cv::Mat& depth, cv::Size image_size) const {
   CarriedCameraMotion motion;
   if (predicted_pose_cw) {
     if (const std::optional<SE3> source = poses_.pose_at(found.newest.timestamp)) {
@@ -49,7 +49,7 @@ std::vector<Detection> DynamicRejection::carried(const FrameDetections& found, d
     motion.newest_from_previous =
         poses_.motion_between(found.previous.timestamp, found.newest.timestamp);
   }
-  return carrier_.carry(found, time, motion, image_size);
+  return carrier_.carry_recut(found, time, motion, image_size, depth, settings_.masks);
 }
 
 void DynamicRejection::hold_missed(std::vector<Detection>& detections, const RgbdFrame& image,
@@ -113,8 +113,7 @@ RejectionOutcome DynamicRejection::process(const RgbdFrame& image, OrbFeatures f
     hold_missed(detections, image, predicted_pose_cw);
   } else {
     outcome.detections_expired = carrier_.expired(found.newest.timestamp, image.timestamp);
-    detections = carried(found, image.timestamp, predicted_pose_cw, image.grey.size());
-    recut_from_depth(detections, image.depth, image.grey.size(), settings_.masks);
+    detections = carried(found, image.timestamp, predicted_pose_cw, image.depth, image.grey.size());
   }
   outcome.regions = make_semantic_regions(std::move(detections), settings_.policy);
   outcome.classification = filter_.classify(image.grey, features, outcome.regions, image.depth);

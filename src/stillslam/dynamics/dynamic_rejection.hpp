@@ -69,9 +69,10 @@ class DynamicRejection {
   void record_pose(double timestamp, const std::optional<SE3>& pose_cw);
 
  private:
+  // found's newest detections carried to `time` and re-cut from `depth`.
   [[nodiscard]] std::vector<Detection> carried(const FrameDetections& found, double time,
                                                const std::optional<SE3>& predicted_pose_cw,
-                                               cv::Size image_size) const;
+                                               const cv::Mat& depth, cv::Size image_size) const;
 
   // Adds to this frame's own `detections` the people it lost (DetectionCarrier::missed)
   // and remembers them all for the next frame.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <tuple>
 
@@ -99,6 +100,26 @@ DepthRamp fit_depth_ramp(const cv::Mat& depth_roi, const cv::Rect& core, float l
   }
   const double b = (n * svz - sv * sz) / denominator;
   return {(sz - b * sv) / n, b};
+}
+
+// The floats z with low <= z <= high (doubles), as a float interval: a depth row is then
+// compared in float, several pixels per instruction, and every pixel gets the answer the
+// double comparison gives.
+struct FloatBand {
+  float low;
+  float high;
+};
+
+FloatBand floats_within(double low, double high) {
+  auto band_low = static_cast<float>(low);
+  if (static_cast<double>(band_low) < low) {
+    band_low = std::nextafter(band_low, std::numeric_limits<float>::infinity());
+  }
+  auto band_high = static_cast<float>(high);
+  if (static_cast<double>(band_high) > high) {
+    band_high = std::nextafter(band_high, -std::numeric_limits<float>::infinity());
+  }
+  return {band_low, band_high};
 }
 
 // In the floor rows, what a vertical opening removes and spreads over much of the box's width
@@ -281,17 +302,18 @@ cv::Mat segment_layer(const cv::Mat& depth, const cv::Rect& box, float layer,
   const cv::Rect local_core = core_of(box, settings) - box.tl();
   const DepthRamp ramp = fit_depth_ramp(depth_roi, local_core, layer, low, high);
   cv::Mat mask(box.size(), CV_8U, cv::Scalar(0));
+  // In locals: the byte stores below could alias a member read in the loop's bound.
+  const int width = box.width;
   for (int v = 0; v < box.height; ++v) {
-    const float* row = depth.ptr<float>(box.y + v);
+    const float* row = depth.ptr<float>(box.y + v) + box.x;
     auto* out = mask.ptr<unsigned char>(v);
     const double centre = ramp.at(v);
-    const double nearest = centre - settings.front_m;
-    const double farthest = centre + settings.back_m;
-    for (int u = 0; u < box.width; ++u) {
-      const double z = row[box.x + u];
-      // Non-short-circuit: one compare-and-mask per pixel instead of three branches.
-      out[u] = (static_cast<int>(z > 0.0) & static_cast<int>(z >= nearest) &
-                static_cast<int>(z <= farthest)) != 0
+    const FloatBand band = floats_within(centre - settings.front_m, centre + settings.back_m);
+    for (int u = 0; u < width; ++u) {
+      const float z = row[u];
+      // Non-short-circuit float compares: the loop vectorises.
+      out[u] = (static_cast<int>(z > 0.0F) & static_cast<int>(z >= band.low) &
+                static_cast<int>(z <= band.high)) != 0
                    ? 255
                    : 0;
     }
