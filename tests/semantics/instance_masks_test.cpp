@@ -1,6 +1,6 @@
 // Depth-layer instance masks and the eq. 4 fusion, on a synthetic scene and on the real TUM
 // walking_xyz frame (two people), against the people's hand-checked masks
-// (support/reference_masks.hpp).
+// (support/reference_masks.hpp); a person half hidden in another's box as a layer of its own.
 #include "stillslam/semantics/instance_masks.hpp"
 
 #include <filesystem>
@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "stillslam/semantics/class_policy.hpp"
 #include "stillslam/semantics/object_detector.hpp"
 #include "support/reference_masks.hpp"
 #include "support/shared_data.hpp"
@@ -35,6 +36,51 @@ TEST(DepthLayerMask, SeparatesAPersonFromTheWallBehindHim) {
   attach_instance_masks(detections, depth, depth.size(), InstanceMaskSettings{});
   ASSERT_TRUE(detections[0].has_mask());
   EXPECT_GT(mask_iou(full_image_mask(detections[0], depth.size()), truth), 0.97);
+  EXPECT_EQ(detections.size(), 1U);  // the wall is the background, not a hidden layer
+}
+
+TEST(HiddenLayer, APersonHalfHiddenInTheSameBoxBecomesADetectionOfItsOwn) {
+  // One box over two people: the nearer at 1 m on the right, the other at 2 m on the left,
+  // partly behind him; a wall at 4 m.
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(4.0F));
+  cv::Mat far_person(480, 640, CV_8U, cv::Scalar(0));
+  cv::ellipse(far_person, {250, 250}, {70, 190}, 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  cv::Mat near_person(480, 640, CV_8U, cv::Scalar(0));
+  cv::ellipse(near_person, {360, 250}, {90, 220}, 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  depth.setTo(2.0F, far_person);
+  depth.setTo(1.0F, near_person);
+  const cv::Mat far_visible = far_person & ~near_person;
+  Detection both;
+  both.class_name = "person";
+  both.box = cv::Rect2f(170, 20, 290, 450);
+
+  std::vector<Detection> detections{both};
+  attach_instance_masks(detections, depth, depth.size(), InstanceMaskSettings{});
+  ASSERT_EQ(detections.size(), 2U);
+  ASSERT_TRUE(detections[0].has_mask());
+  EXPECT_GT(mask_iou(full_image_mask(detections[0], depth.size()), near_person & 255), 0.95);
+  const Detection& hidden = detections[1];
+  EXPECT_EQ(hidden.class_name, kHiddenLayerClass);
+  ASSERT_TRUE(hidden.has_mask());
+  EXPECT_GT(mask_iou(full_image_mask(hidden, depth.size()), far_visible), 0.9);
+  // Its region is judged by the epipolar test, as a chair's is.
+  EXPECT_EQ(ClassPolicy::ypl().lookup(kHiddenLayerClass).category,
+            MotionCategory::potentially_dynamic);
+
+  // Off: the person's mask only.
+  InstanceMaskSettings off;
+  off.depth.hidden.enabled = false;
+  std::vector<Detection> without{both};
+  attach_instance_masks(without, depth, depth.size(), off);
+  EXPECT_EQ(without.size(), 1U);
+
+  // A layer too short for a person (a table top's edge behind him) is not one.
+  cv::Mat low = cv::Mat(480, 640, CV_32F, cv::Scalar(4.0F));
+  low(cv::Rect(170, 400, 290, 70)).setTo(2.0F);
+  low.setTo(1.0F, near_person);
+  std::vector<Detection> with_table{both};
+  attach_instance_masks(with_table, low, low.size(), InstanceMaskSettings{});
+  EXPECT_EQ(with_table.size(), 1U);
 }
 
 cv::Mat seated_person_with_chair_base_mask(const InstanceMaskSettings& settings) {

@@ -95,7 +95,11 @@ void recut_from_depth(std::vector<Detection>& carried, const cv::Mat& depth, cv:
                                          static_cast<float>(image_size.height));
     detection.mask.release();
   }
-  attach_instance_masks(recut, depth, image_size, masks);
+  // A layer hidden behind a person is carried as a detection of its own and re-cut here: a new
+  // search would only find it again, and its detection would not be kept.
+  InstanceMaskSettings recut_masks = masks;
+  recut_masks.depth.hidden.enabled = false;
+  attach_instance_masks(recut, depth, image_size, recut_masks);
   for (std::size_t i = 0; i < carried.size(); ++i) {
     if (recut[i].has_mask()) {
       carried[i] = std::move(recut[i]);

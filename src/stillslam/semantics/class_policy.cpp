@@ -10,6 +10,7 @@
 
 #include "stillslam/semantics/coco_classes.hpp"
 #include "stillslam/semantics/depth_segments.hpp"
+#include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/util/error.hpp"
 
 namespace stillslam {
@@ -130,6 +131,9 @@ ClassPolicy ClassPolicy::ypl() {
   // Not COCO: an object-sized surface cut from the depth (Semantics.model=depth_segments). It
   // may be anything, so like a chair its region's epipolar test (eq. 4) decides.
   add_all(policy, {kDepthSegmentClass}, potential);
+  // Not COCO either: a layer behind a person in his box (instance_masks.hpp), a second person
+  // or furniture; its region's epipolar test decides.
+  add_all(policy, {kHiddenLayerClass}, potential);
   // "computer screens, cabinets, windows, etc.": COCO has screens and fixed furniture.
   add_all(policy,
           {"tvmonitor", "bench", "sofa", "pottedplant", "bed", "diningtable", "toilet", "microwave",

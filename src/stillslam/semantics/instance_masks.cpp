@@ -15,6 +15,64 @@
 namespace stillslam {
 namespace {
 
+// Depth readings by bins of `bin` metres from the nearest reading, each bin's count smoothed over
+// its neighbours so a layer split across a bin edge still counts as one.
+class DepthHistogram {
+ public:
+  DepthHistogram(std::vector<float> values, double bin) : values_(std::move(values)), bin_(bin) {
+    const auto [min_it, max_it] = std::minmax_element(values_.begin(), values_.end());
+    nearest_ = *min_it;
+    const auto bins = static_cast<std::size_t>((*max_it - nearest_) / bin_) + 1;
+    std::vector<int> histogram(bins, 0);
+    for (float z : values_) {
+      ++histogram[static_cast<std::size_t>((z - nearest_) / bin_)];
+    }
+    smoothed_.assign(bins, 0);
+    for (std::size_t b = 0; b < bins; ++b) {
+      smoothed_[b] =
+          histogram[b] + (b > 0 ? histogram[b - 1] : 0) + (b + 1 < bins ? histogram[b + 1] : 0);
+    }
+  }
+
+  // The bins that are local peaks holding at least `share` of the highest, nearest first (never
+  // empty: the highest is one).
+  [[nodiscard]] std::vector<std::size_t> strong_peaks(double share) const {
+    const int highest = *std::max_element(smoothed_.begin(), smoothed_.end());
+    std::vector<std::size_t> peaks;
+    for (std::size_t b = 0; b < smoothed_.size(); ++b) {
+      const bool is_local_peak = (b == 0 || smoothed_[b] >= smoothed_[b - 1]) &&
+                                 (b + 1 == smoothed_.size() || smoothed_[b] >= smoothed_[b + 1]);
+      if (is_local_peak && smoothed_[b] >= share * highest) {
+        peaks.push_back(b);
+      }
+    }
+    return peaks;
+  }
+
+  // The layer at `peak`: the median of the readings in its bin and its neighbours.
+  [[nodiscard]] float layer_at(std::size_t peak) const {
+    const float low = nearest_ + static_cast<float>((static_cast<double>(peak) - 1.0) * bin_);
+    const float high = nearest_ + static_cast<float>((static_cast<double>(peak) + 2.0) * bin_);
+    std::vector<float> layer;
+    for (float z : values_) {
+      if (z >= low && z < high) {
+        layer.push_back(z);
+      }
+    }
+    auto middle = layer.begin() + static_cast<std::ptrdiff_t>(layer.size() / 2);
+    std::nth_element(layer.begin(), middle, layer.end());
+    return *middle;
+  }
+
+  [[nodiscard]] const std::vector<float>& values() const { return values_; }
+
+ private:
+  std::vector<float> values_;
+  double bin_;
+  float nearest_ = 0.0F;
+  std::vector<int> smoothed_;
+};
+
 // The object's depth: the nearest strong peak of the core's depth histogram, refined to the
 // median of the core depths in that peak's bin and its neighbours.
 std::optional<float> dominant_near_depth(const cv::Mat& depth, const cv::Rect& core,
@@ -34,40 +92,8 @@ std::optional<float> dominant_near_depth(const cv::Mat& depth, const cv::Rect& c
   if (static_cast<int>(values.size()) < settings.min_core_pixels) {
     return std::nullopt;
   }
-  const auto [min_it, max_it] = std::minmax_element(values.begin(), values.end());
-  const double bin = settings.bin_m;
-  const auto bins = static_cast<std::size_t>((*max_it - *min_it) / bin) + 1;
-  std::vector<int> histogram(bins, 0);
-  for (float z : values) {
-    ++histogram[static_cast<std::size_t>((z - *min_it) / bin)];
-  }
-  // Smooth over neighbouring bins so a layer split across a bin edge still counts as one.
-  std::vector<int> smoothed(bins, 0);
-  for (std::size_t b = 0; b < bins; ++b) {
-    smoothed[b] =
-        histogram[b] + (b > 0 ? histogram[b - 1] : 0) + (b + 1 < bins ? histogram[b + 1] : 0);
-  }
-  const int highest = *std::max_element(smoothed.begin(), smoothed.end());
-  std::size_t peak = 0;
-  for (std::size_t b = 0; b < bins; ++b) {
-    const bool is_local_peak = (b == 0 || smoothed[b] >= smoothed[b - 1]) &&
-                               (b + 1 == bins || smoothed[b] >= smoothed[b + 1]);
-    if (is_local_peak && smoothed[b] >= settings.peak_share * highest) {
-      peak = b;
-      break;
-    }
-  }
-  const float low = *min_it + static_cast<float>((static_cast<double>(peak) - 1.0) * bin);
-  const float high = *min_it + static_cast<float>((static_cast<double>(peak) + 2.0) * bin);
-  std::vector<float> layer;
-  for (float z : values) {
-    if (z >= low && z < high) {
-      layer.push_back(z);
-    }
-  }
-  auto middle = layer.begin() + static_cast<std::ptrdiff_t>(layer.size() / 2);
-  std::nth_element(layer.begin(), middle, layer.end());
-  return *middle;
+  const DepthHistogram histogram(std::move(values), settings.bin_m);
+  return histogram.layer_at(histogram.strong_peaks(settings.peak_share).front());
 }
 
 // The object's depth as a ramp along the image rows, z(v) = a + b v, fitted by least squares
@@ -365,6 +391,79 @@ cv::Mat segment_layer(const cv::Mat& depth, const cv::Rect& box, float layer,
   return mask;
 }
 
+// The hidden layer behind a person's layer at `first_layer` in `box` (HiddenLayerSettings), as
+// a box-local mask over `box`, or an empty Mat. `mask`: the person's own mask (box-local);
+// `claimed`: pixels nearer objects explain (image-sized).
+cv::Mat hidden_layer(const cv::Mat& depth, const cv::Rect& box, float first_layer,
+                     const cv::Mat& mask, const cv::Mat& claimed,
+                     const DepthMaskSettings& settings) {
+  const HiddenLayerSettings& hidden = settings.hidden;
+  const cv::Mat depth_roi = depth(box);
+  const cv::Mat claimed_roi = claimed(box);
+  const auto beyond = static_cast<float>(first_layer + settings.back_m);
+  // Every other pixel of every other row: the layers' shares need no more, and this runs on
+  // every person's box of every frame.
+  constexpr int kStride = 2;
+  std::vector<float> values;
+  for (int v = 0; v < box.height; v += kStride) {
+    const float* z = depth_roi.ptr<float>(v);
+    const unsigned char* own = mask.ptr<unsigned char>(v);
+    const unsigned char* taken = claimed_roi.ptr<unsigned char>(v);
+    for (int u = 0; u < box.width; u += kStride) {
+      if (z[u] > beyond && std::isfinite(z[u]) && own[u] == 0 && taken[u] == 0) {
+        values.push_back(z[u]);
+      }
+    }
+  }
+  // The sampled pixels' share of the box.
+  const double area = static_cast<double>(((box.height + kStride - 1) / kStride) *
+                                          ((box.width + kStride - 1) / kStride));
+  if (values.empty() || static_cast<double>(values.size()) < hidden.min_area * area) {
+    return {};
+  }
+  const DepthHistogram histogram(std::move(values), settings.bin_m);
+  std::optional<float> layer;
+  for (const std::size_t peak : histogram.strong_peaks(settings.peak_share)) {
+    const float candidate = histogram.layer_at(peak);
+    const auto behind_from = static_cast<float>(candidate + settings.back_m);
+    const auto behind = std::count_if(histogram.values().begin(), histogram.values().end(),
+                                      [&](float z) { return z > behind_from; });
+    if (static_cast<double>(behind) >= hidden.behind_share * area) {
+      layer = candidate;  // not the background: more of the box lies behind it
+      break;
+    }
+  }
+  if (!layer) {
+    return {};
+  }
+  cv::Mat second = segment_layer(depth, box, *layer, settings);
+  if (second.empty()) {
+    return {};
+  }
+  second.setTo(0, mask);
+  second.setTo(0, claimed_roi);
+  const cv::Rect extent = cv::boundingRect(second);
+  if (extent.height < hidden.min_height * box.height ||
+      cv::countNonZero(second) < hidden.min_area * static_cast<double>(box.area())) {
+    return {};
+  }
+  return second;
+}
+
+// `layer` (box-local over `box`) as a detection of class kHiddenLayerClass, found in
+// `person`'s box.
+Detection hidden_layer_detection(const Detection& person, const cv::Mat& layer, const cv::Rect& box,
+                                 cv::Size image_size) {
+  const cv::Rect extent = cv::boundingRect(layer);
+  Detection hidden;
+  hidden.class_name = kHiddenLayerClass;
+  hidden.score = person.score;
+  hidden.box = cv::Rect2f(extent + box.tl());
+  hidden.mask_roi = pixel_rect(hidden.box, image_size);
+  hidden.mask = layer(hidden.mask_roi - box.tl()).clone();
+  return hidden;
+}
+
 }  // namespace
 
 cv::Mat segment_depth_layer(const cv::Mat& depth, const cv::Rect& roi,
@@ -428,6 +527,7 @@ void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& de
   if (from_depth) {
     claimed = cv::Mat::zeros(depth.size(), CV_8U);
   }
+  std::vector<Detection> hidden_layers;
   for (Pending& pending : order) {
     Detection& detection = detections[pending.index];
     cv::Mat segmentation;
@@ -442,6 +542,14 @@ void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& de
       }
       if (pending.layer) {
         segmentation = segment_layer(depth, pending.box, *pending.layer, settings.depth);
+        if (settings.depth.hidden.enabled && !segmentation.empty() && is_person(detection)) {
+          const cv::Mat layer = hidden_layer(depth, pending.box, *pending.layer, segmentation,
+                                             claimed, settings.depth);
+          if (!layer.empty()) {
+            hidden_layers.push_back(
+                hidden_layer_detection(detection, layer, pending.box, image_size));
+          }
+        }
       }
     } else if (depth.empty() && portrait.segmenter != nullptr && is_person(detection)) {
       segmentation = portrait.segmenter->segment(portrait.bgr, roi);
@@ -455,6 +563,9 @@ void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& de
     if (from_depth && detection.has_mask()) {
       claimed(detection.mask_roi).setTo(255, detection.mask);
     }
+  }
+  for (Detection& hidden : hidden_layers) {
+    detections.push_back(std::move(hidden));
   }
 }
 

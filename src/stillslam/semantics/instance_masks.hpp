@@ -15,6 +15,28 @@
 
 namespace stillslam {
 
+// The class of a hidden layer (see HiddenLayerSettings): no COCO class. What it is, a second
+// person or furniture behind the first, the masks cannot tell, so the class policy makes it
+// potentially dynamic and the epipolar test (eq. 4) judges its region.
+inline constexpr const char* kHiddenLayerClass = "hidden_layer";
+
+// A person's box may hold a second object behind the first depth layer: another person the
+// first one half hides (the detector gave both one box), or a person behind a chair. When the
+// box's readings behind the first layer's band have a strong layer of their own with more of
+// the box behind it still (so it is not the background), and that layer's mask spans
+// min_height of the box's height and min_area of its area, it becomes a detection of its own
+// (class kHiddenLayerClass). Measured on the dynaug hard-people composites (deterministic, README,
+// issue 17): close seed 0 / 1 ATE 0.053 / 0.095 -> 0.030 / 0.026 m, recall 0.858 -> 0.884 / 0.887,
+// precision 0.852 -> 0.847 / 0.846; crossing, walking and border within 0.003 m and 0.005 of
+// precision; Bonn crowd 0.0228 -> 0.0220 m. Taken into the person's own mask instead (every such
+// layer rejected as his), walking's precision fell 0.851 -> 0.815: a cupboard behind him.
+struct HiddenLayerSettings {
+  bool enabled = true;         // Semantics.maskHiddenLayers
+  double min_height = 0.4;     // of the box's height, spanned by the layer's mask
+  double min_area = 0.1;       // of the box's area, covered by the layer's mask
+  double behind_share = 0.05;  // of the box's area, farther than the layer's band
+};
+
 struct DepthMaskSettings {
   // Depths of the central part of the box (this fraction of its width and height) vote for the
   // object's layer: an object fills the middle of its own box.
@@ -59,6 +81,7 @@ struct DepthMaskSettings {
   // Before both: the plane the object stands on, fitted in the same rows, is not the object
   // (support_plane.hpp), wherever in the box it shows.
   SupportPlaneSettings support;
+  HiddenLayerSettings hidden;  // a second object behind a person's layer, in his box
 };
 
 struct MaskFusionSettings {
@@ -103,7 +126,8 @@ struct PortraitMasks {
 // for people when `portrait` has a segmenter, the portrait mask. Each goes through eq. 4; a
 // depth layer it keeps then grows past the box (mask_growth.hpp), the box with it.
 // Depth layers are segmented near to far so an object half hidden behind another gets its own
-// layer.
+// layer. A person's box with a hidden layer behind his (HiddenLayerSettings) adds a detection
+// of class kHiddenLayerClass at the end of `detections`.
 void attach_instance_masks(std::vector<Detection>& detections, const cv::Mat& depth,
                            cv::Size image_size, const InstanceMaskSettings& settings,
                            const PortraitMasks& portrait = {});

@@ -5,6 +5,7 @@
 
 #include "stillslam/semantics/coco_classes.hpp"
 #include "stillslam/semantics/depth_segments.hpp"
+#include "stillslam/semantics/instance_masks.hpp"
 #include "stillslam/settings/setting_key_builders.hpp"
 #include "stillslam/util/error.hpp"
 
@@ -167,6 +168,12 @@ std::vector<SettingKey> semantic_setting_keys() {
   keys.push_back(flag_key(
       "Semantics.depthMasks", "1 = segment box-only detections from depth (default), 0 = boxes",
       [](auto& s) -> auto& { return s.masks.depth_masks; }));
+  keys.push_back(flag_key(
+      "Semantics.maskHiddenLayers",
+      "1 = a strong depth layer behind a person's, in his box and not the background, becomes "
+      "a detection of its own (class hidden_layer, judged by the epipolar test; default); 0 = "
+      "off",
+      [](auto& s) -> auto& { return s.masks.depth.hidden.enabled; }));
   keys.push_back(int_key(
       "Dynamics.maskMarginPx",
       "a keypoint this close (px) to a moving object's mask is on the object, >= 0", kNonNegative,
@@ -224,6 +231,7 @@ std::vector<SettingKey> semantic_setting_keys() {
     keys.push_back(class_key(name));
   }
   keys.push_back(class_key(kDepthSegmentClass));  // what Semantics.model=depth_segments finds
+  keys.push_back(class_key(kHiddenLayerClass));   // a layer behind a person (instance_masks.hpp)
   return keys;
 }
 
