@@ -155,9 +155,11 @@ Detection DetectionCarrier::carry_one(const FrameDetections& found, std::size_t 
   return span_both(warp_detection(source, shift * by_camera, image_size), camera_box, image_size);
 }
 
-std::vector<Detection> DetectionCarrier::carry(const FrameDetections& found, double time,
-                                               const CarriedCameraMotion& motion,
-                                               cv::Size image_size) const {
+std::vector<Detection> DetectionCarrier::carry_each(const FrameDetections& found, double time,
+                                                    const CarriedCameraMotion& motion,
+                                                    cv::Size image_size, bool with_mask,
+                                                    std::vector<std::size_t>& sources) const {
+  sources.clear();
   if (expired(found.newest.timestamp, time)) {
     return {};
   }
@@ -165,12 +167,20 @@ std::vector<Detection> DetectionCarrier::carry(const FrameDetections& found, dou
   std::vector<Detection> carried;
   carried.reserve(found.newest.detections.size());
   for (std::size_t i = 0; i < found.newest.detections.size(); ++i) {
-    Detection moved = carry_one(found, i, time, motions, image_size, true);
+    Detection moved = carry_one(found, i, time, motions, image_size, with_mask);
     if (!moved.box.empty()) {
       carried.push_back(std::move(moved));
+      sources.push_back(i);
     }
   }
   return carried;
+}
+
+std::vector<Detection> DetectionCarrier::carry(const FrameDetections& found, double time,
+                                               const CarriedCameraMotion& motion,
+                                               cv::Size image_size) const {
+  std::vector<std::size_t> sources;
+  return carry_each(found, time, motion, image_size, true, sources);
 }
 
 std::vector<Detection> DetectionCarrier::carry_recut(const FrameDetections& found, double time,
@@ -180,20 +190,10 @@ std::vector<Detection> DetectionCarrier::carry_recut(const FrameDetections& foun
   if (!masks.depth_masks || depth.empty()) {
     return carry(found, time, motion, image_size);  // nothing re-cuts: every mask is warped
   }
-  if (expired(found.newest.timestamp, time)) {
-    return {};
-  }
-  const Motions motions = motions_of(found, motion);
-  std::vector<Detection> carried;
   std::vector<std::size_t> sources;
-  for (std::size_t i = 0; i < found.newest.detections.size(); ++i) {
-    Detection moved = carry_one(found, i, time, motions, image_size, false);
-    if (!moved.box.empty()) {
-      carried.push_back(std::move(moved));
-      sources.push_back(i);
-    }
-  }
+  std::vector<Detection> carried = carry_each(found, time, motion, image_size, false, sources);
   recut_from_depth(carried, depth, image_size, masks);
+  const Motions motions = motions_of(found, motion);
   for (std::size_t k = 0; k < carried.size(); ++k) {
     if (!carried[k].has_mask() && found.newest.detections[sources[k]].has_mask()) {
       carried[k] = carry_one(found, sources[k], time, motions, image_size, true);

@@ -96,6 +96,13 @@ class DetectionCarrier {
     double interval = 0.0;  // seconds between the previous and the newest detections
   };
   static Motions motions_of(const FrameDetections& found, const CarriedCameraMotion& motion);
+  // found.newest's detections carried to `time` (their masks warped too when `with_mask`):
+  // those still in the image, none once expired; `sources` gets each one's index in
+  // found.newest.detections.
+  [[nodiscard]] std::vector<Detection> carry_each(const FrameDetections& found, double time,
+                                                  const CarriedCameraMotion& motion,
+                                                  cv::Size image_size, bool with_mask,
+                                                  std::vector<std::size_t>& sources) const;
   // found.newest.detections[i] carried to `time`; its mask warped too when `with_mask`.
   [[nodiscard]] Detection carry_one(const FrameDetections& found, std::size_t i, double time,
                                     const Motions& motions, cv::Size image_size,
